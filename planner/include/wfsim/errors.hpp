@@ -1,0 +1,36 @@
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace wfsim {
+
+// Process exit codes shared by every subcommand.
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitPlanningFailed = 1,
+  kExitBadInput = 2,
+  kExitConflict = 3,
+  kExitTimeLimit = 4,
+  kExitMissingTool = 5,
+};
+
+// Malformed or impossible input. what() is one line: "<where>: <problem>".
+class InputError : public std::runtime_error {
+ public:
+  InputError(const std::string& where, const std::string& problem)
+      : std::runtime_error(where.empty() ? problem : where + ": " + problem) {}
+};
+
+// A planner could not produce a plan for a well-posed scenario.
+class PlanningError : public std::runtime_error {
+ public:
+  explicit PlanningError(const std::string& problem, int exitCode = kExitPlanningFailed)
+      : std::runtime_error(problem), exitCode_(exitCode) {}
+  int exitCode() const { return exitCode_; }
+
+ private:
+  int exitCode_;
+};
+
+}  // namespace wfsim

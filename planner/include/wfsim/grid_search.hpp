@@ -1,0 +1,51 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "wfsim/grid_map.hpp"
+
+namespace wfsim {
+
+// The deepest a disc of radius r swept along the segment a-b reaches into a blocked cell (cells
+// outside the map count as blocked); depth <= 0 when it keeps clear. `extraBlocked` (may be null)
+// blocks more cells, by index.
+struct WallPenetration {
+  double depth = -kInfinity;
+  Cell cell;
+};
+WallPenetration wallPenetration(const GridMap& map, const Vec2& a, const Vec2& b, double r,
+                                const std::vector<std::uint8_t>* extraBlocked);
+
+// True when that disc overlaps no blocked cell deeper than the planning tolerance.
+bool discLineOfSight(const GridMap& map, const Vec2& a, const Vec2& b, double r,
+                     const std::vector<std::uint8_t>* extraBlocked);
+
+// Distance from the segment a-b to the unit square of cell c.
+double segmentCellDistance(const Vec2& a, const Vec2& b, Cell c);
+
+// Reusable single-agent searches on the grid: flat arrays by cell index, no allocation per call
+// after the first.
+class GridSearch {
+ public:
+  explicit GridSearch(const GridMap& map);
+
+  // A* on the 4-connected grid with unit costs; the cells from start to goal, empty if none.
+  std::vector<Cell> aStar(Cell start, Cell goal, const std::vector<std::uint8_t>* extraBlocked);
+  // Theta* any-angle path between cell centres with exact disc line of sight.
+  std::vector<Cell> thetaStar(Cell start, Cell goal, double radius,
+                              const std::vector<std::uint8_t>* extraBlocked);
+
+ private:
+  const GridMap& map_;
+  std::vector<double> g_;
+  std::vector<int> parent_;
+  std::vector<std::uint32_t> generation_;
+  std::vector<std::uint8_t> closed_;
+  std::uint32_t run_ = 0;
+};
+
+double pathLength(const std::vector<Cell>& path);
+
+}  // namespace wfsim

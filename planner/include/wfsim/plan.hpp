@@ -1,0 +1,60 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "wfsim/scenario.hpp"
+#include "wfsim/trajectory.hpp"
+
+namespace wfsim {
+
+using StatValue = std::variant<bool, long long, double, std::string>;
+
+// Ordered key/value statistics, written in insertion order.
+class Statistics {
+ public:
+  void set(const std::string& key, StatValue value);
+  const StatValue* find(const std::string& key) const;
+  double number(const std::string& key, double fallback = 0.0) const;
+  const std::vector<std::pair<std::string, StatValue>>& items() const { return items_; }
+
+ private:
+  std::vector<std::pair<std::string, StatValue>> items_;
+};
+
+struct AgentPlan {
+  std::string name;
+  Trajectory trajectory;
+  Statistics stats;  // optional per-agent figures (waits, shifts, ...)
+};
+
+struct Plan {
+  Statistics stats;
+  std::vector<AgentPlan> schedule;
+};
+
+// Sum and maximum over agents of the time each reaches its goal for the last time.
+double flowtimeOf(const Plan& plan);
+double makespanOf(const Plan& plan);
+
+// Fills the statistics every plan carries: algorithm, solved, runtime, flowtime, makespan, the
+// lower bounds and the normalised figures.
+void fillCommonStatistics(Plan& plan, const Scenario& scenario, const std::string& algorithm,
+                          bool solved, double runtimeSeconds);
+
+void writePlanYaml(std::ostream& out, const Plan& plan);
+// Writes to a temporary file beside `path` and renames it, so no half-written plan is left.
+void writePlanFile(const std::filesystem::path& path, const Plan& plan);
+Plan readPlanFile(const std::filesystem::path& path);
+
+// Orders the schedule like the scenario's agents; throws InputError when an agent is missing or
+// unknown.
+void matchScheduleToScenario(Plan& plan, const Scenario& scenario, const std::string& where);
+
+// Writes text to path atomically (temporary file, then rename).
+void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace wfsim

@@ -1,0 +1,186 @@
+#include "wfsim/grid_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+#include "wfsim/collision.hpp"
+
+namespace wfsim {
+
+namespace {
+
+// Distance from segment a-b to the axis-aligned square of half-size 0.5 around centre c.
+double segmentSquareDistance(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const Vec2 lo = c.array() - 0.5, hi = c.array() + 0.5;
+  // Liang-Barsky clip: does the segment enter the square?
+  double t0 = 0.0, t1 = 1.0;
+  const Vec2 d = b - a;
+  bool hits = true;
+  for (int axis = 0; axis < 2 && hits; ++axis) {
+    if (std::abs(d[axis]) < 1e-15) {
+      if (a[axis] < lo[axis] || a[axis] > hi[axis]) hits = false;
+    } else {
+      double ta = (lo[axis] - a[axis]) / d[axis];
+      double tb = (hi[axis] - a[axis]) / d[axis];
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+      if (t0 > t1) hits = false;
+    }
+  }
+  if (hits) return 0.0;
+  auto pointSquare = [&](const Vec2& p) { return (p - p.cwiseMax(lo).cwiseMin(hi)).norm(); };
+  auto pointSegment = [&](const Vec2& p) {
+    const double len2 = d.squaredNorm();
+    const double s = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+    return (a + d * s - p).norm();
+  };
+  double best = std::min(pointSquare(a), pointSquare(b));
+  for (const Vec2& corner :
+       {Vec2(lo.x(), lo.y()), Vec2(lo.x(), hi.y()), Vec2(hi.x(), lo.y()), Vec2(hi.x(), hi.y())}) {
+    best = std::min(best, pointSegment(corner));
+  }
+  return best;
+}
+
+constexpr int kDx[4] = {1, -1, 0, 0};
+constexpr int kDy[4] = {0, 0, 1, -1};
+
+}  // namespace
+
+double segmentCellDistance(const Vec2& a, const Vec2& b, Cell c) {
+  return segmentSquareDistance(a, b, centerOf(c));
+}
+
+WallPenetration wallPenetration(const GridMap& map, const Vec2& a, const Vec2& b, double r,
+                                const std::vector<std::uint8_t>* extraBlocked) {
+  WallPenetration worst;
+  const Vec2 lo = a.cwiseMin(b).array() - r, hi = a.cwiseMax(b).array() + r;
+  const int x0 = static_cast<int>(std::floor(lo.x() + 0.5)),
+            x1 = static_cast<int>(std::floor(hi.x() + 0.5));
+  const int y0 = static_cast<int>(std::floor(lo.y() + 0.5)),
+            y1 = static_cast<int>(std::floor(hi.y() + 0.5));
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const Cell c{x, y};
+      const bool isBlocked = map.blocked(c) || (extraBlocked && (*extraBlocked)[map.index(c)]);
+      if (!isBlocked) continue;
+      const double depth = r - segmentSquareDistance(a, b, centerOf(c));
+      if (depth > worst.depth) worst = {depth, c};
+    }
+  }
+  return worst;
+}
+
+bool discLineOfSight(const GridMap& map, const Vec2& a, const Vec2& b, double r,
+                     const std::vector<std::uint8_t>* extraBlocked) {
+  return wallPenetration(map, a, b, r, extraBlocked).depth <= kPlanningTolerance;
+}
+
+GridSearch::GridSearch(const GridMap& map)
+    : map_(map),
+      g_(map.cellCount(), 0.0),
+      parent_(map.cellCount(), -1),
+      generation_(map.cellCount(), 0),
+      closed_(map.cellCount(), 0) {}
+
+namespace {
+
+struct OpenNode {
+  double f;
+  double g;
+  int cell;
+  bool operator<(const OpenNode& o) const {
+    // Min-heap on f; ties broken towards larger g (deeper nodes), then by cell for determinism.
+    if (f != o.f) return f > o.f;
+    if (g != o.g) return g < o.g;
+    return cell > o.cell;
+  }
+};
+
+}  // namespace
+
+std::vector<Cell> GridSearch::aStar(Cell start, Cell goal,
+                                    const std::vector<std::uint8_t>* extraBlocked) {
+  return thetaStar(start, goal, -1.0, extraBlocked);
+}
+
+// radius < 0 selects plain 4-connected A*; otherwise Theta* parent shortcuts with disc sight.
+std::vector<Cell> GridSearch::thetaStar(Cell start, Cell goal, double radius,
+                                        const std::vector<std::uint8_t>* extraBlocked) {
+  ++run_;
+  const bool anyAngle = radius >= 0.0;
+  auto blockedCell = [&](Cell c) {
+    return map_.blocked(c) ||
+           (extraBlocked && (*extraBlocked)[map_.index(c)] && c != goal && c != start);
+  };
+  if (map_.blocked(start) || map_.blocked(goal)) return {};
+  const Vec2 goalP = centerOf(goal);
+  auto h = [&](Cell c) {
+    if (anyAngle) return (centerOf(c) - goalP).norm();
+    return static_cast<double>(std::abs(c.x - goal.x) + std::abs(c.y - goal.y));
+  };
+  auto touch = [&](int i) {
+    if (generation_[i] != run_) {
+      generation_[i] = run_;
+      g_[i] = kInfinity;
+      parent_[i] = -1;
+      closed_[i] = 0;
+    }
+  };
+  std::priority_queue<OpenNode> open;
+  const int s = map_.index(start), t = map_.index(goal);
+  touch(s);
+  g_[s] = 0.0;
+  parent_[s] = s;
+  open.push({h(start), 0.0, s});
+  while (!open.empty()) {
+    const OpenNode n = open.top();
+    open.pop();
+    if (closed_[n.cell] || n.g > g_[n.cell]) continue;
+    closed_[n.cell] = 1;
+    if (n.cell == t) break;
+    const Cell c = map_.cellAt(n.cell);
+    for (int k = 0; k < 4; ++k) {
+      const Cell nb{c.x + kDx[k], c.y + kDy[k]};
+      if (blockedCell(nb)) continue;
+      const int ni = map_.index(nb);
+      touch(ni);
+      if (closed_[ni]) continue;
+      int par = n.cell;
+      double g = g_[n.cell] + 1.0;
+      if (anyAngle && parent_[n.cell] != n.cell) {
+        const int gp = parent_[n.cell];
+        const Cell gpc = map_.cellAt(gp);
+        if (discLineOfSight(map_, centerOf(gpc), centerOf(nb), radius, extraBlocked)) {
+          par = gp;
+          g = g_[gp] + (centerOf(gpc) - centerOf(nb)).norm();
+        }
+      }
+      if (g < g_[ni] - 1e-12) {
+        g_[ni] = g;
+        parent_[ni] = par;
+        open.push({g + h(nb), g, ni});
+      }
+    }
+  }
+  touch(t);
+  if (!closed_[t]) return {};
+  std::vector<Cell> path;
+  for (int i = t;; i = parent_[i]) {
+    path.push_back(map_.cellAt(i));
+    if (parent_[i] == i) break;
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+double pathLength(const std::vector<Cell>& path) {
+  double len = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i)
+    len += (centerOf(path[i]) - centerOf(path[i - 1])).norm();
+  return len;
+}
+
+}  // namespace wfsim

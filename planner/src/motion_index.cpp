@@ -1,0 +1,84 @@
+#include "wfsim/motion_index.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wfsim {
+
+MotionIndex::MotionIndex(int width, int height)
+    : width_(width), height_(height), buckets_(static_cast<std::size_t>(width) * height) {}
+
+int MotionIndex::clampX(double x) const {
+  return std::clamp(static_cast<int>(std::floor(x + 0.5)), 0, width_ - 1);
+}
+int MotionIndex::clampY(double y) const {
+  return std::clamp(static_cast<int>(std::floor(y + 0.5)), 0, height_ - 1);
+}
+
+void MotionIndex::add(int agent, const Trajectory& trajectory, double radius) {
+  maxRadius_ = std::max(maxRadius_, radius);
+  for (const Motion& m : motionsOf(trajectory, kInfinity)) {
+    const int id = static_cast<int>(entries_.size());
+    entries_.push_back({m, radius, agent});
+    seen_.push_back(0);
+    const Vec2 end = std::isfinite(m.t1) ? m.at(m.t1) : m.p0;
+    const Vec2 lo = m.p0.cwiseMin(end).array() - radius;
+    const Vec2 hi = m.p0.cwiseMax(end).array() + radius;
+    for (int y = clampY(lo.y()); y <= clampY(hi.y()); ++y) {
+      for (int x = clampX(lo.x()); x <= clampX(hi.x()); ++x) buckets_[y * width_ + x].push_back(id);
+    }
+  }
+}
+
+std::vector<Interval> safeIntervals(const MotionIndex& index, const Vec2& p, double r,
+                                    double from) {
+  std::vector<Interval> unsafe;
+  const Vec2 lo = p.array() - r, hi = p.array() + r;
+  index.forEachNear(lo, hi, from, kInfinity, [&](const MotionIndex::Entry& e) {
+    const Interval iv = forbiddenDepartures(p, p, 0.0, r, e.motion, e.radius);
+    if (!iv.empty() && iv.hi > from) unsafe.push_back(iv);
+  });
+  std::sort(unsafe.begin(), unsafe.end(),
+            [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
+  std::vector<Interval> safe;
+  double t = from;
+  for (const Interval& iv : unsafe) {
+    if (iv.lo > t) safe.push_back({t, iv.lo});
+    t = std::max(t, iv.hi);
+  }
+  if (std::isfinite(t)) safe.push_back({t, kInfinity});
+  return safe;
+}
+
+std::optional<double> earliestDeparture(const MotionIndex& index, const Vec2& a, const Vec2& b,
+                                        double duration, double r, double earliest, double latest) {
+  std::vector<Interval> forbidden;
+  const Vec2 lo = a.cwiseMin(b).array() - r, hi = a.cwiseMax(b).array() + r;
+  index.forEachNear(lo, hi, earliest, latest + duration, [&](const MotionIndex::Entry& e) {
+    const Interval iv = forbiddenDepartures(a, b, duration, r, e.motion, e.radius);
+    if (!iv.empty() && iv.hi > earliest) forbidden.push_back(iv);
+  });
+  std::sort(forbidden.begin(), forbidden.end(),
+            [](const Interval& x, const Interval& y) { return x.lo < y.lo; });
+  double t = earliest;
+  for (const Interval& iv : forbidden) {
+    if (iv.lo >= t) break;
+    t = std::max(t, iv.hi);
+  }
+  if (t > latest || !std::isfinite(t)) return std::nullopt;
+  return t;
+}
+
+bool moveCollides(const MotionIndex& index, const Vec2& a, const Vec2& b, double t0,
+                  double duration, double r) {
+  const Vec2 lo = a.cwiseMin(b).array() - r, hi = a.cwiseMax(b).array() + r;
+  const Vec2 v = duration > 0.0 ? Vec2((b - a) / duration) : Vec2::Zero();
+  const Motion mine{t0, t0 + duration, a, v};
+  bool hit = false;
+  index.forEachNear(lo, hi, t0, t0 + duration, [&](const MotionIndex::Entry& e) {
+    if (!hit && firstOverlap(mine, r, e.motion, e.radius, kPlanningTolerance)) hit = true;
+  });
+  return hit;
+}
+
+}  // namespace wfsim

@@ -1,0 +1,228 @@
+#include "wfsim/wfi.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "wfsim/errors.hpp"
+
+namespace wfsim {
+
+namespace {
+
+constexpr int kDx[4] = {1, -1, 0, 0};
+constexpr int kDy[4] = {0, 0, 1, -1};
+
+std::string cellText(Cell c) {
+  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
+}
+
+// Labels the components of the free grid minus the endpoints; -1 for blocked cells and endpoints.
+int labelComponents(const GridMap& map, const std::vector<std::uint8_t>& endpoint,
+                    std::vector<int>& label) {
+  label.assign(map.cellCount(), -1);
+  std::vector<int> stack;
+  int count = 0;
+  for (int i = 0; i < map.cellCount(); ++i) {
+    if (label[i] >= 0 || endpoint[i] || map.blocked(map.cellAt(i))) continue;
+    label[i] = count;
+    stack.push_back(i);
+    while (!stack.empty()) {
+      const Cell c = map.cellAt(stack.back());
+      stack.pop_back();
+      for (int k = 0; k < 4; ++k) {
+        const Cell n{c.x + kDx[k], c.y + kDy[k]};
+        if (map.blocked(n)) continue;
+        const int ni = map.index(n);
+        if (label[ni] >= 0 || endpoint[ni]) continue;
+        label[ni] = count;
+        stack.push_back(ni);
+      }
+    }
+    ++count;
+  }
+  return count;
+}
+
+}  // namespace
+
+WellFormedReport checkWellFormed(const Scenario& s) {
+  const GridMap& map = s.map;
+  std::vector<std::uint8_t> endpoint(map.cellCount(), 0);
+  // Each endpoint cell, with a description of whose it is.
+  std::map<int, std::string> owner;
+  for (const Agent& a : s.agents) {
+    endpoint[map.index(a.start)] = 1;
+    endpoint[map.index(a.goal)] = 1;
+    owner.emplace(map.index(a.start), "start " + cellText(a.start) + " of agent '" + a.name + "'");
+    owner.emplace(map.index(a.goal), "goal " + cellText(a.goal) + " of agent '" + a.name + "'");
+  }
+  std::vector<int> label;
+  labelComponents(map, endpoint, label);
+  // The components of the non-endpoint grid each endpoint touches, and its endpoint neighbours.
+  std::map<int, std::set<int>> touches;
+  std::map<int, std::set<int>> adjacentEndpoints;
+  for (const auto& [cell, who] : owner) {
+    const Cell c = map.cellAt(cell);
+    auto& comps = touches[cell];
+    for (int k = 0; k < 4; ++k) {
+      const Cell n{c.x + kDx[k], c.y + kDy[k]};
+      if (map.blocked(n)) continue;
+      const int ni = map.index(n);
+      if (endpoint[ni]) {
+        adjacentEndpoints[cell].insert(ni);
+      } else {
+        comps.insert(label[ni]);
+      }
+    }
+    if (comps.empty() && owner.size() > 1) {
+      return {false, "the " + who + " has no free neighbour that is not an endpoint"};
+    }
+  }
+  // Fast path: one component touches every endpoint.
+  std::set<int> common = touches.begin()->second;
+  for (const auto& [cell, comps] : touches) {
+    std::set<int> keep;
+    std::set_intersection(common.begin(), common.end(), comps.begin(), comps.end(),
+                          std::inserter(keep, keep.begin()));
+    common = std::move(keep);
+    if (common.empty()) break;
+  }
+  if (!common.empty() || owner.size() <= 1) return {true, ""};
+  for (auto i = touches.begin(); i != touches.end(); ++i) {
+    for (auto j = std::next(i); j != touches.end(); ++j) {
+      if (adjacentEndpoints[i->first].count(j->first)) continue;
+      bool shared = false;
+      for (int comp : i->second) shared |= j->second.count(comp) > 0;
+      if (!shared) {
+        return {false, "the " + owner[i->first] + " and the " + owner[j->first] +
+                           " are joined by no path that avoids every other endpoint"};
+      }
+    }
+  }
+  return {true, ""};
+}
+
+namespace {
+
+// Incrementally adds endpoints while keeping the instance well-formed by construction.
+class EndpointDrawer {
+ public:
+  explicit EndpointDrawer(const GridMap& map) : map_(map), endpoint_(map.cellCount(), 0) {}
+
+  // Takes the first cell of `pool` (in order) that keeps the property; removes the tried cells.
+  bool drawFrom(std::vector<int>& pool, std::size_t& next, int& chosen) {
+    while (next < pool.size()) {
+      const int cell = pool[next++];
+      if (endpoint_[cell] || !acceptable(cell)) continue;
+      endpoint_[cell] = 1;
+      chosen = cell;
+      return true;
+    }
+    return false;
+  }
+
+ private:
+  bool hasFreeNonEndpointNeighbour(int cell) const {
+    const Cell c = map_.cellAt(cell);
+    for (int k = 0; k < 4; ++k) {
+      const Cell n{c.x + kDx[k], c.y + kDy[k]};
+      if (!map_.blocked(n) && !endpoint_[map_.index(n)]) return true;
+    }
+    return false;
+  }
+
+  bool acceptable(int cell) {
+    endpoint_[cell] = 1;
+    bool ok = hasFreeNonEndpointNeighbour(cell);
+    const Cell c = map_.cellAt(cell);
+    for (int k = 0; k < 4 && ok; ++k) {
+      const Cell n{c.x + kDx[k], c.y + kDy[k]};
+      if (!map_.blocked(n) && endpoint_[map_.index(n)])
+        ok = hasFreeNonEndpointNeighbour(map_.index(n));
+    }
+    if (ok) ok = labelComponents(map_, endpoint_, label_) == 1;
+    endpoint_[cell] = 0;
+    return ok;
+  }
+
+  const GridMap& map_;
+  std::vector<std::uint8_t> endpoint_;
+  std::vector<int> label_;
+};
+
+}  // namespace
+
+Scenario generateWellFormed(const GridMap& map, const std::string& mapFile, int agents,
+                            std::uint64_t seed, Layout layout) {
+  if (agents <= 0) throw InputError("--agents", "must be positive");
+  Rng rng(seed);
+  std::vector<int> startPool, goalPool;
+  if (layout == Layout::kRandom) {
+    for (int i = 0; i < map.cellCount(); ++i) {
+      if (!map.blocked(map.cellAt(i))) startPool.push_back(i);
+    }
+    rng.shuffle(startPool);
+    goalPool = startPool;
+  } else {
+    int minX = map.width(), maxX = -1;
+    for (int i = 0; i < map.cellCount(); ++i) {
+      const Cell c = map.cellAt(i);
+      if (map.blocked(c)) minX = std::min(minX, c.x), maxX = std::max(maxX, c.x);
+    }
+    if (maxX < 0) throw InputError("--layout", "the warehouse layout needs a map with shelves");
+    for (int i = 0; i < map.cellCount(); ++i) {
+      const Cell c = map.cellAt(i);
+      if (map.blocked(c)) continue;
+      if (c.x <= minX - 2 || c.x >= maxX + 2) startPool.push_back(i);
+      bool besideShelf = false;
+      for (int k = 0; k < 4; ++k)
+        besideShelf |=
+            map.inBounds({c.x + kDx[k], c.y + kDy[k]}) && map.blocked({c.x + kDx[k], c.y + kDy[k]});
+      if (besideShelf) goalPool.push_back(i);
+    }
+    rng.shuffle(startPool);
+    rng.shuffle(goalPool);
+  }
+  const int freeCells = map.freeCellCount();
+  if (2 * agents > freeCells) {
+    throw InputError("--agents", std::to_string(agents) + " agents need " +
+                                     std::to_string(2 * agents) +
+                                     " distinct endpoints; the map has " +
+                                     std::to_string(freeCells) + " free cells");
+  }
+  EndpointDrawer drawer(map);
+  std::vector<int> starts, goals;
+  std::size_t nextStart = 0, nextGoal = 0;
+  for (int i = 0; i < agents; ++i) {
+    int cell = -1;
+    if (!drawer.drawFrom(startPool, nextStart, cell)) break;
+    starts.push_back(cell);
+  }
+  for (int i = 0; i < agents && static_cast<int>(starts.size()) == agents; ++i) {
+    int cell = -1;
+    // Random layout: goals continue along the same shuffled pool after the starts.
+    std::vector<int>& pool = layout == Layout::kRandom ? startPool : goalPool;
+    std::size_t& next = layout == Layout::kRandom ? nextStart : nextGoal;
+    if (!drawer.drawFrom(pool, next, cell)) break;
+    goals.push_back(cell);
+  }
+  if (static_cast<int>(goals.size()) < agents) {
+    throw InputError("--agents", "the map cannot hold " + std::to_string(agents) +
+                                     " agents as a well-formed instance (placed " +
+                                     std::to_string(std::min(starts.size(), goals.size())) + ")");
+  }
+  Scenario s;
+  s.mapFile = mapFile;
+  s.map = map;
+  for (int i = 0; i < agents; ++i) {
+    Agent a;
+    a.name = "agent" + std::to_string(i);
+    a.start = map.cellAt(starts[i]);
+    a.goal = map.cellAt(goals[i]);
+    s.agents.push_back(a);
+  }
+  return s;
+}
+
+}  // namespace wfsim

@@ -1,0 +1,8 @@
+#pragma once
+
+namespace wfsim::render {
+
+// Placeholder until the rendering issue lands.
+bool osmesaAvailable();
+
+}  // namespace wfsim::render

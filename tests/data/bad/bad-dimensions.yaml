@@ -1,0 +1,3 @@
+map: {dimensions: [4], obstacles: []}
+agents:
+  - {start: [0, 0], goal: [3, 2]}

@@ -1,0 +1,3 @@
+map: wrong-row.map
+agents:
+  - {start: [0, 0], goal: [3, 2]}

@@ -1,0 +1,4 @@
+map: ok.map
+agents:
+  - {start: [0, 0], goal: [3, 2]}
+  - {start: [1, 0], goal: [3, 2]}

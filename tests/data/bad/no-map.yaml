@@ -1,0 +1,2 @@
+agents:
+  - {start: [0, 0], goal: [3, 2]}

@@ -1,0 +1,5 @@
+statistics: {algorithm: x}
+schedule:
+  agent0:
+    - {x: 0, y: 0, t: 0}
+    - {x: 3, y: 2, t: 4}

@@ -1,0 +1,6 @@
+schedule:
+  agent0:
+    - {x: 0, y: 0, t: 0}
+    - {x: 3, y: 2}
+  agent1:
+    - {x: 3, y: 0, t: 0}

@@ -1,0 +1,60 @@
+#include <unistd.h>
+
+#include <iostream>
+
+#include "commands.hpp"
+#include "wfsim/errors.hpp"
+
+namespace wfsim::cli {
+
+bool stderrIsTerminal() {
+  return ::isatty(STDERR_FILENO) != 0;
+}
+
+}  // namespace wfsim::cli
+
+int main(int argc, char** argv) {
+  using namespace wfsim;
+  CLI::App app{"wfsim: multi-robot path planning in well-formed infrastructures"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "wfsim 0.1.0");
+  cli::Registry registry;
+  cli::addGenerateCommand(app, registry);
+  cli::addCheckWfiCommand(app, registry);
+  cli::addPlanCommand(app, registry);
+  cli::addValidateCommand(app, registry);
+  cli::addSimulateCommand(app, registry);
+  cli::addRenderCommand(app, registry);
+  cli::addBenchCommand(app, registry);
+  cli::addDemoCommand(app, registry);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return kExitOk;
+  } catch (const CLI::CallForAllHelp&) {
+    std::cout << app.help("", CLI::AppFormatMode::All);
+    return kExitOk;
+  } catch (const CLI::CallForVersion&) {
+    std::cout << "wfsim 0.1.0\n";
+    return kExitOk;
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "wfsim: " << e.what() << " (see wfsim --help)\n";
+    return kExitBadInput;
+  }
+  try {
+    for (const auto& [sub, run] : registry.commands) {
+      if (sub->parsed()) return run();
+    }
+  } catch (const InputError& e) {
+    std::cerr << "wfsim: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const PlanningError& e) {
+    std::cerr << "wfsim: " << e.what() << "\n";
+    return e.exitCode();
+  } catch (const std::exception& e) {
+    std::cerr << "wfsim: internal error: " << e.what() << "\n";
+    return 70;
+  }
+  return kExitBadInput;
+}
