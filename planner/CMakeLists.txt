@@ -1,18 +1,4 @@
-add_library(wfsim_planner
-  src/collision.cpp
-  src/ecbs.cpp
-  src/grid_map.cpp
-  src/grid_search.cpp
-  src/lower_bounds.cpp
-  src/motion_index.cpp
-  src/plan.cpp
-  src/planner.cpp
-  src/repair.cpp
-  src/scenario.cpp
-  src/sipp.cpp
-  src/trajectory.cpp
-  src/validator.cpp
-  src/wfi.cpp
-)
+file(GLOB WFSIM_PLANNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(wfsim_planner ${WFSIM_PLANNER_SOURCES})
 target_include_directories(wfsim_planner PUBLIC include PRIVATE src)
 target_link_libraries(wfsim_planner PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
