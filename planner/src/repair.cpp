@@ -1,26 +1,294 @@
+// C-Repair, AA-Repair and the naive sequential planner (Andreychuk & Yakovlev, IJCAI-18): every
+// agent follows its egocentric path; only the waits along it are chosen, agent by agent.
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
 #include "planners.hpp"
+#include "wfsim/grid_search.hpp"
+#include "wfsim/motion_index.hpp"
+#include "wfsim/wfi.hpp"
 
 namespace wfsim {
 
 namespace {
 
+std::string cellText(Cell c) {
+  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
+}
+
+struct EgocentricPaths {
+  std::vector<std::vector<Cell>> paths;  // by scenario index
+  std::string failure;                   // empty when every agent has a path
+};
+
+// Paths that ignore the other agents' motion but treat their starts and goals as blocked.
+EgocentricPaths egocentricPaths(const Scenario& s, bool anyAngle, const Deadline& deadline) {
+  EgocentricPaths out;
+  GridSearch search(s.map);
+  std::vector<std::uint8_t> mask = endpointMask(s, -1);
+  for (std::size_t i = 0; i < s.agents.size(); ++i) {
+    const Agent& a = s.agents[i];
+    mask[s.map.index(a.start)] = 0;
+    mask[s.map.index(a.goal)] = 0;
+    std::vector<Cell> path = anyAngle ? search.thetaStar(a.start, a.goal, a.radius, &mask)
+                                      : search.aStar(a.start, a.goal, &mask);
+    mask[s.map.index(a.start)] = 1;
+    mask[s.map.index(a.goal)] = 1;
+    if (path.empty()) {
+      const WellFormedReport wfi = checkWellFormed(s);
+      out.failure = "agent '" + a.name + "' has no path from " + cellText(a.start) + " to " +
+                    cellText(a.goal) + " that avoids the other agents' endpoints" +
+                    (wfi.wellFormed ? "" : " (not well-formed: " + wfi.problem + ")");
+      return out;
+    }
+    out.paths.push_back(std::move(path));
+    if (deadline.passed()) {
+      out.failure = "time limit hit during the egocentric searches";
+      return out;
+    }
+  }
+  return out;
+}
+
+double moveDuration(const std::vector<Cell>& path, std::size_t k, double speed) {
+  return (centerOf(path[k + 1]) - centerOf(path[k])).norm() / speed;
+}
+
+// Builds the timed trajectory from arrival and departure times at each path cell.
+Trajectory timedTrajectory(const std::vector<Cell>& path, const std::vector<double>& arrive,
+                           const std::vector<double>& depart) {
+  Trajectory tr;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    tr.points.push_back({arrive[k], centerOf(path[k])});
+    if (k + 1 < path.size() && depart[k] > arrive[k])
+      tr.points.push_back({depart[k], centerOf(path[k])});
+  }
+  return tr;
+}
+
+constexpr double kTimeEps = 1e-9;
+
+// The index of the safe interval holding t, or -1.
+int intervalHolding(const std::vector<Interval>& safe, double t) {
+  for (std::size_t i = 0; i < safe.size(); ++i) {
+    if (t >= safe[i].lo - kTimeEps && t <= safe[i].hi + kTimeEps) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+struct RepairCounts {
+  long long waitSteps = 0;        // delta increments of the waits
+  long long waitAdjustments = 0;  // segments whose wait had to be raised
+  long long backwardShifts = 0;
+};
+
+// Prioritized wait adjustment of one agent's path against the fixed trajectories in `index`.
+class WaitAdjuster {
+ public:
+  WaitAdjuster(const MotionIndex& index, double delta, double horizon)
+      : index_(index), delta_(delta), horizon_(horizon) {}
+
+  // Returns false with `failure` set when no timing exists (never on a well-formed instance).
+  bool adjust(const Agent& agent, const std::vector<Cell>& path, Trajectory& out,
+              RepairCounts& counts, std::string& failure) {
+    const std::size_t m = path.size() - 1;
+    std::vector<double> arrive(m + 1, 0.0), depart(m + 1, 0.0), minDepart(m + 1, 0.0);
+    std::vector<double> duration(m, 0.0);
+    for (std::size_t k = 0; k < m; ++k) duration[k] = moveDuration(path, k, agent.speed);
+    safe_.assign(m + 1, {});
+    known_.assign(m + 1, 0);
+    auto safeAt = [&](std::size_t k) -> const std::vector<Interval>& {
+      if (!known_[k]) {
+        safe_[k] = safeIntervals(index_, centerOf(path[k]), agent.radius);
+        known_[k] = 1;
+      }
+      return safe_[k];
+    };
+    // Shifts the arrival at cell k into the safe interval `target` by delaying cell k - 1.
+    auto shiftBack = [&](std::size_t& k, const Interval& target) {
+      ++counts.backwardShifts;
+      if (k == 0) return false;
+      --k;
+      minDepart[k] = std::max(minDepart[k], target.lo - duration[k]);
+      return true;
+    };
+    std::size_t k = 0;
+    long long iterations = 0;
+    while (true) {
+      if (++iterations > 2'000'000) {
+        failure = "agent '" + agent.name + "': wait adjustment did not converge";
+        return false;
+      }
+      const std::vector<Interval>& safe = safeAt(k);
+      const int arrivedIn = intervalHolding(safe, arrive[k]);
+      if (k == m) {
+        // The goal: the agent rests there forever, so it must arrive in the last, endless interval.
+        if (arrivedIn >= 0 && std::isinf(safe[arrivedIn].hi)) break;
+        if (safe.empty() || !std::isinf(safe.back().hi) || !shiftBack(k, safe.back())) {
+          failure = "agent '" + agent.name + "' can never rest at its goal " + cellText(path[m]);
+          return false;
+        }
+        continue;
+      }
+      // Raise the wait at c_k in steps of delta until the move to c_k+1 is free.
+      const double base = std::max(arrive[k], minDepart[k]);
+      double leave = base;
+      long long steps = 0;
+      while (moveCollides(index_, centerOf(path[k]), centerOf(path[k + 1]), leave, duration[k],
+                          agent.radius)) {
+        // Jump to the first free departure, then round up to the delta grid; the result is the
+        // same as stepping by delta, without testing every step.
+        const auto freeAt = earliestDeparture(index_, centerOf(path[k]), centerOf(path[k + 1]),
+                                              duration[k], agent.radius, leave, horizon_);
+        if (!freeAt) {
+          failure = "agent '" + agent.name + "': the move " + cellText(path[k]) + " -> " +
+                    cellText(path[k + 1]) + " is blocked forever";
+          return false;
+        }
+        const long long next = static_cast<long long>(std::ceil((*freeAt - base) / delta_ - 1e-9));
+        steps = std::max(steps + 1, next);
+        leave = base + steps * delta_;
+      }
+      if (steps > 0) {
+        ++counts.waitAdjustments;
+        counts.waitSteps += steps;
+      }
+      // The wait from arrival to departure must stay within one safe interval of c_k.
+      const int leaveIn = intervalHolding(safe, leave);
+      if (arrivedIn >= 0 && leaveIn == arrivedIn) {
+        depart[k] = leave;
+        arrive[k + 1] = leave + duration[k];
+        ++k;
+        continue;
+      }
+      // Arrive later: in the interval holding the departure, or the next one after it.
+      int target = leaveIn;
+      if (target < 0) {
+        for (std::size_t i = 0; i < safe.size(); ++i) {
+          if (safe[i].lo > leave) {
+            target = static_cast<int>(i);
+            break;
+          }
+        }
+      }
+      if (target < 0 || !shiftBack(k, safe[target])) {
+        failure = "agent '" + agent.name + "': backward shift ran past the start at " +
+                  cellText(path[0]) + " (the start is not safe to wait at)";
+        return false;
+      }
+    }
+    out = timedTrajectory(path, arrive, depart);
+    return true;
+  }
+
+ private:
+  const MotionIndex& index_;
+  double delta_;
+  double horizon_;
+  std::vector<std::vector<Interval>> safe_;
+  std::vector<std::uint8_t> known_;
+};
+
 class RepairPlanner : public Planner {
  public:
   explicit RepairPlanner(bool anyAngle) : anyAngle_(anyAngle) {}
   std::string name() const override { return anyAngle_ ? "aa-repair" : "c-repair"; }
-  Plan solve(const Scenario& scenario, const PlannerOptions&) override {
-    return failedPlan(scenario, name(), 0.0, "not implemented yet");
+
+  Plan solve(const Scenario& scenario, const PlannerOptions& options) override {
+    const Deadline deadline(options.timeLimit);
+    const std::vector<int> order = priorityOrder(scenario, options);
+    const EgocentricPaths ego = egocentricPaths(scenario, anyAngle_, deadline);
+    const double searchTime = deadline.elapsed();
+    if (!ego.failure.empty()) {
+      Plan failed = failedPlan(scenario, name(), searchTime, ego.failure);
+      failed.stats.set("time_limit_hit", deadline.passed());
+      return failed;
+    }
+    MotionIndex index(scenario.map.width(), scenario.map.height());
+    Plan plan;
+    plan.schedule.resize(scenario.agents.size());
+    RepairCounts total;
+    double lastMotion = 0.0;
+    double pathLengthSum = 0.0;
+    for (int i : order) {
+      const Agent& agent = scenario.agents[i];
+      const std::vector<Cell>& path = ego.paths[i];
+      Trajectory tr;
+      RepairCounts counts;
+      std::string failure;
+      if (path.size() == 1) {
+        tr.points.push_back({0.0, centerOf(path[0])});
+      } else {
+        // No move can be blocked past the time the fixed agents have all come to rest.
+        WaitAdjuster adjuster(index, options.delta, lastMotion + 1.0);
+        if (!adjuster.adjust(agent, path, tr, counts, failure)) {
+          return failedPlan(scenario, name(), deadline.elapsed(), failure);
+        }
+      }
+      if (deadline.passed()) {
+        Plan failed = failedPlan(scenario, name(), deadline.elapsed(), "time limit hit");
+        failed.stats.set("time_limit_hit", true);
+        return failed;
+      }
+      lastMotion = std::max(lastMotion, tr.endTime());
+      index.add(i, tr, agent.radius);
+      pathLengthSum += pathLength(path);
+      AgentPlan& ap = plan.schedule[i];
+      ap.name = agent.name;
+      ap.trajectory = std::move(tr);
+      ap.stats.set("wait_adjustments", counts.waitAdjustments);
+      ap.stats.set("wait_steps", counts.waitSteps);
+      ap.stats.set("backward_shifts", counts.backwardShifts);
+      total.waitAdjustments += counts.waitAdjustments;
+      total.waitSteps += counts.waitSteps;
+      total.backwardShifts += counts.backwardShifts;
+    }
+    const double runtime = deadline.elapsed();
+    plan.stats.set("search_time", searchTime);
+    plan.stats.set("repair_time", runtime - searchTime);
+    plan.stats.set("delta", options.delta);
+    plan.stats.set("order", options.order);
+    plan.stats.set("wait_adjustments", total.waitAdjustments);
+    plan.stats.set("wait_steps", total.waitSteps);
+    plan.stats.set("backward_shifts", total.backwardShifts);
+    plan.stats.set("path_length", pathLengthSum);
+    fillCommonStatistics(plan, scenario, name(), true, runtime);
+    return plan;
   }
 
  private:
   bool anyAngle_;
 };
 
+// Agent k waits until agents 1..k-1 have each followed their egocentric path in turn.
 class NaivePlanner : public Planner {
  public:
   std::string name() const override { return "naive"; }
-  Plan solve(const Scenario& scenario, const PlannerOptions&) override {
-    return failedPlan(scenario, name(), 0.0, "not implemented yet");
+
+  Plan solve(const Scenario& scenario, const PlannerOptions& options) override {
+    const Deadline deadline(options.timeLimit);
+    const std::vector<int> order = priorityOrder(scenario, options);
+    const EgocentricPaths ego = egocentricPaths(scenario, false, deadline);
+    if (!ego.failure.empty()) return failedPlan(scenario, name(), deadline.elapsed(), ego.failure);
+    Plan plan;
+    plan.schedule.resize(scenario.agents.size());
+    double clock = 0.0;
+    for (int i : order) {
+      const Agent& agent = scenario.agents[i];
+      const std::vector<Cell>& path = ego.paths[i];
+      std::vector<double> arrive(path.size(), clock), depart(path.size(), clock);
+      for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+        arrive[k + 1] = depart[k] + moveDuration(path, k, agent.speed);
+        depart[k + 1] = arrive[k + 1];
+      }
+      arrive[0] = 0.0;  // waits at its start from t = 0 until its turn
+      plan.schedule[i] = {agent.name, timedTrajectory(path, arrive, depart), {}};
+      clock = arrive.back();
+    }
+    fillCommonStatistics(plan, scenario, name(), true, deadline.elapsed());
+    return plan;
   }
 };
 
