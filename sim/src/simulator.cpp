@@ -1,21 +1,160 @@
 #include "wfsim/sim/simulator.hpp"
 
-#include <box2d/box2d.h>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
 
+#include "contact_log.hpp"
+#include "physics_world.hpp"
+#include "reference.hpp"
+#include "swept_check.hpp"
 #include "wfsim/errors.hpp"
+#include "wfsim/sim/faults.hpp"
 
 namespace wfsim::sim {
 
-SimResult simulate(const Scenario&, const Plan&, const SimOptions&) {
-  throw PlanningError("simulate is not implemented yet");
+namespace {
+
+// Physical mode: a robot pushed off its reference catches up at most this many times its speed,
+// so a released robot does not shoot through its neighbours.
+constexpr double kCatchUpSpeedFactor = 2.0;
+// Plans reaching further than this are refused before float positions lose all precision.
+constexpr double kMaxCoordinate = 1e6;
+
+void checkOptions(const SimOptions& o) {
+  if (!(o.hz > 0.0 && o.hz <= 1e6))
+    throw InputError("--hz", "the step rate must be a number in (0, 1e6]");
+  if (!(o.tolerance >= 0.0 && o.tolerance < 1.0))
+    throw InputError("--tolerance", "the tolerance must be a number in [0, 1)");
 }
 
-void writeSimResultFile(const std::filesystem::path&, const SimResult&, const Scenario&) {
-  throw PlanningError("simulate is not implemented yet");
+void checkSchedule(const Scenario& s, const Plan& plan) {
+  if (plan.schedule.size() != s.agents.size()) {
+    throw InputError("plan", "the schedule has " + std::to_string(plan.schedule.size()) +
+                                 " agents, the scenario " + std::to_string(s.agents.size()));
+  }
+  for (const AgentPlan& a : plan.schedule) {
+    const auto& pts = a.trajectory.points;
+    if (pts.empty()) throw InputError("plan", "agent '" + a.name + "' has no waypoints");
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const Waypoint& w = pts[i];
+      if (!(std::abs(w.t) <= kMaxCoordinate && std::abs(w.p.x()) <= kMaxCoordinate &&
+            std::abs(w.p.y()) <= kMaxCoordinate)) {
+        throw InputError(
+            "plan", "agent '" + a.name + "': waypoint " + std::to_string(i) + " is out of range");
+      }
+      if (i > 0 && w.t < pts[i - 1].t) {
+        throw InputError("plan",
+                         "agent '" + a.name + "': time goes back at waypoint " + std::to_string(i));
+      }
+    }
+  }
 }
 
-SimResult readSimResultFile(const std::filesystem::path&, const Scenario&) {
-  throw PlanningError("simulate is not implemented yet");
+Vec2 clampedNorm(const Vec2& v, double limit) {
+  const double n = v.norm();
+  return n > limit ? Vec2(v * (limit / n)) : v;
+}
+
+}  // namespace
+
+std::string modeName(Mode mode) {
+  return mode == Mode::kDetect ? "detect" : "physical";
+}
+
+SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions& options) {
+  checkOptions(options);
+  checkSchedule(scenario, plan);
+  const auto clockStart = std::chrono::steady_clock::now();
+  const Plan executed = applyFaults(plan, options);
+  const int n = static_cast<int>(scenario.agents.size());
+
+  double horizon = 0.0;
+  for (const AgentPlan& a : executed.schedule) horizon = std::max(horizon, a.trajectory.endTime());
+  const double dt = 1.0 / options.hz;
+  const long long steps = static_cast<long long>(std::ceil(horizon * options.hz - 1e-9));
+  if (steps + 1 > options.maxSteps) {
+    throw InputError("plan", "lasting " + std::to_string(horizon) + " s it needs " +
+                                 std::to_string(steps) + " steps, more than the limit of " +
+                                 std::to_string(options.maxSteps));
+  }
+
+  std::vector<ReferenceCursor> refs;
+  std::vector<Vec2> prev(n), cur(n);
+  for (int i = 0; i < n; ++i) {
+    refs.emplace_back(executed.schedule[i].trajectory);
+    prev[i] = refs[i].at(0.0);
+  }
+  PhysicsWorld world(scenario, prev, options.mode);
+  ContactLog log;
+  SweptCheck swept(scenario, world.boxes(), options.tolerance);
+  SimResult result;
+  std::vector<PairSample> samples;
+
+  // Box2D pairs shapes at the first step; a zero-length step samples the start.
+  world.step(0.0);
+  for (int i = 0; i < n; ++i) cur[i] = world.position(i);
+  for (long long k = 0;; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    world.samplePairs(samples);
+    for (const PairSample& s : samples) {
+      const std::uint64_t key = pairKey(s.a, s.b, s.box);
+      const bool deeper = s.depth > options.tolerance;
+      if (k > 0) swept.check(s, prev, cur, log.active(key) || deeper, t - dt, result);
+      if (!deeper) continue;
+      ContactRecord r;
+      r.a = s.a;
+      r.b = s.b;
+      r.position = s.point;
+      r.maxDepth = s.depth;
+      if (s.b < 0) r.wallCell = nearestCell(world.boxes()[s.box], cur[s.a]);
+      log.observe(key, t, r);
+    }
+    log.endSample();
+    if (k == steps) break;
+
+    const double next = static_cast<double>(k + 1) * dt;
+    for (int i = 0; i < n; ++i) {
+      // Dead-beat: the velocity that lands the body on its reference at the end of the step.
+      Vec2 v = (refs[i].at(next) - cur[i]) / dt;
+      if (options.mode == Mode::kPhysical)
+        v = clampedNorm(v, kCatchUpSpeedFactor * scenario.agents[i].speed);
+      world.setVelocity(i, v);
+    }
+    world.step(dt);
+    prev.swap(cur);
+    for (int i = 0; i < n; ++i) {
+      cur[i] = world.position(i);
+      result.maxTrackingError =
+          std::max(result.maxTrackingError, (cur[i] - refs[i].at(next)).norm());
+    }
+  }
+
+  result.contacts = log.finish();
+  for (const ContactRecord& c : result.contacts)
+    ++(c.b >= 0 ? result.robotContacts : result.wallContacts);
+  result.steps = steps;
+  result.simulatedTime = static_cast<double>(steps) * dt;
+  result.wallTime = std::max(
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count(), 1e-9);
+  result.realTimeFactor = result.simulatedTime / result.wallTime;
+  result.mode = options.mode;
+  result.hz = options.hz;
+  result.tolerance = options.tolerance;
+  return result;
+}
+
+std::string summaryLine(const SimResult& r) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "%s: %d contacts (%d robot-robot, %d robot-wall), %lld steps at %g Hz, "
+                "simulated %.3f s in %.3f s wall (real-time factor %.1f), max tracking error "
+                "%.3g, %d swept-test disagreements",
+                modeName(r.mode).c_str(), r.robotContacts + r.wallContacts, r.robotContacts,
+                r.wallContacts, r.steps, r.hz, r.simulatedTime, r.wallTime, r.realTimeFactor,
+                r.maxTrackingError, r.disagreements);
+  return buf;
 }
 
 }  // namespace wfsim::sim

@@ -33,35 +33,60 @@ struct SimOptions {
   double tolerance = 1e-4;
   std::vector<Delay> delays;
   std::optional<Slowdown> slowdown;
+  long long maxSteps = 50'000'000;  // a longer run is refused as bad input rather than hang
 };
 
 struct ContactRecord {
-  double start = 0.0;
-  double end = 0.0;
+  double start = 0.0;  // first sample deeper than the tolerance
+  double end = 0.0;    // last sample deeper than the tolerance
   int a = -1;
-  int b = -1;        // -1: a wall
-  Cell wallCell{};   // when b == -1
-  Vec2 position = Vec2::Zero();
+  int b = -1;                    // -1: a wall
+  Cell wallCell{};               // when b == -1
+  Vec2 position = Vec2::Zero();  // contact point at the deepest sample
   double maxDepth = 0.0;
+};
+
+// A step on which the exact swept test of the step's linear motion and Box2D's samples at its
+// two ends disagree about an overlap deeper than the tolerance.
+struct Disagreement {
+  double t = 0.0;  // start of the step
+  int a = -1;
+  int b = -1;  // -1: a wall
+  Cell wallCell{};
+  bool sweptSaw = false;  // true: the swept test saw an overlap the samples missed
+  double sweptDepth = 0.0;
+  double sampledDepth = 0.0;  // Box2D's depth at the end of the step
 };
 
 struct SimResult {
   int robotContacts = 0;
   int wallContacts = 0;
-  std::vector<ContactRecord> contacts;
+  std::vector<ContactRecord> contacts;  // by start time
   double maxTrackingError = 0.0;
   double simulatedTime = 0.0;
   double wallTime = 0.0;
   long long steps = 0;
   double realTimeFactor = 0.0;
-  int disagreements = 0;  // steps where the exact swept test and Box2D differ
+  int disagreements = 0;                       // steps where the exact swept test and Box2D differ
+  std::vector<Disagreement> disagreementList;  // the first kMaxListedDisagreements
+  Mode mode = Mode::kDetect;
+  double hz = 0.0;
+  double tolerance = 0.0;
 };
 
-// The schedule must be in scenario order (matchScheduleToScenario).
+inline constexpr std::size_t kMaxListedDisagreements = 100;
+
+// The schedule must be in scenario order (matchScheduleToScenario). Throws InputError for bad
+// options or a malformed schedule.
 SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions& options);
 
 void writeSimResultFile(const std::filesystem::path& path, const SimResult& result,
                         const Scenario& scenario);
 SimResult readSimResultFile(const std::filesystem::path& path, const Scenario& scenario);
+
+// One line: steps, contact counts, tracking error, real-time factor.
+std::string summaryLine(const SimResult& result);
+
+std::string modeName(Mode mode);
 
 }  // namespace wfsim::sim

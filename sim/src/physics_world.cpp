@@ -1,0 +1,119 @@
+#include "physics_world.hpp"
+
+#include <algorithm>
+
+namespace wfsim::sim {
+
+namespace {
+
+constexpr int kVelocityIterations = 8;
+constexpr int kPositionIterations = 3;
+
+// Fixture user data: robots store index + 1, wall boxes store -(index + 1).
+std::uintptr_t tagOf(long long v) {
+  return static_cast<std::uintptr_t>(v);
+}
+long long untag(std::uintptr_t v) {
+  return static_cast<long long>(v);
+}
+
+}  // namespace
+
+PhysicsWorld::PhysicsWorld(const Scenario& scenario, const std::vector<Vec2>& starts, Mode mode)
+    : world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))), boxes_(wallBoxes(scenario.map)) {
+  world_->SetAllowSleeping(false);
+  // Speeds stay far below tunnelling, and time-of-impact sub-steps would move bodies off the
+  // dead-beat schedule.
+  world_->SetContinuousPhysics(false);
+  if (mode == Mode::kDetect) world_->SetContactListener(&noResponse_);
+
+  b2BodyDef wallDef;
+  wallDef.type = b2_staticBody;
+  b2Body* walls = world_->CreateBody(&wallDef);
+  for (std::size_t i = 0; i < boxes_.size(); ++i) {
+    const WallBox& box = boxes_[i];
+    const Vec2 c = 0.5 * (box.minCorner() + box.maxCorner());
+    const Vec2 half = 0.5 * (box.maxCorner() - box.minCorner());
+    b2PolygonShape shape;
+    shape.SetAsBox(static_cast<float>(half.x()), static_cast<float>(half.y()),
+                   b2Vec2(static_cast<float>(c.x()), static_cast<float>(c.y())), 0.0f);
+    shape.m_radius = 0.0f;  // no skin: a robot that keeps clear of a cell never touches it
+    b2FixtureDef fd;
+    fd.shape = &shape;
+    fd.friction = 0.0f;
+    fd.restitution = 0.0f;
+    fd.userData.pointer = tagOf(-static_cast<long long>(i) - 1);
+    walls->CreateFixture(&fd);
+  }
+
+  for (std::size_t i = 0; i < scenario.agents.size(); ++i) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.position.Set(static_cast<float>(starts[i].x()), static_cast<float>(starts[i].y()));
+    def.fixedRotation = true;
+    def.linearDamping = 0.0f;
+    def.angularDamping = 0.0f;
+    def.allowSleep = false;
+    b2Body* body = world_->CreateBody(&def);
+    b2CircleShape shape;
+    shape.m_radius = static_cast<float>(scenario.agents[i].radius);
+    b2FixtureDef fd;
+    fd.shape = &shape;
+    fd.density = 1.0f;
+    fd.friction = 0.0f;
+    fd.restitution = 0.0f;
+    fd.userData.pointer = tagOf(static_cast<long long>(i) + 1);
+    body->CreateFixture(&fd);
+    robots_.push_back(body);
+  }
+}
+
+void PhysicsWorld::setVelocity(int agent, const Vec2& v) {
+  robots_[agent]->SetLinearVelocity(b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())));
+}
+
+Vec2 PhysicsWorld::position(int agent) const {
+  const b2Vec2& p = robots_[agent]->GetPosition();
+  return Vec2(p.x, p.y);
+}
+
+void PhysicsWorld::step(double dt) {
+  world_->Step(static_cast<float>(dt), kVelocityIterations, kPositionIterations);
+}
+
+void PhysicsWorld::samplePairs(std::vector<PairSample>& out) {
+  out.clear();
+  for (b2Contact* c = world_->GetContactList(); c; c = c->GetNext()) {
+    b2Fixture* fa = c->GetFixtureA();
+    b2Fixture* fb = c->GetFixtureB();
+    long long ta = untag(fa->GetUserData().pointer), tb = untag(fb->GetUserData().pointer);
+    if (ta < 0 && tb < 0) continue;
+    const b2Transform& xa = fa->GetBody()->GetTransform();
+    const b2Transform& xb = fb->GetBody()->GetTransform();
+    // Box2D's own narrow phase, at the positions the step ended with.
+    b2Manifold m;
+    c->Evaluate(&m, xa, xb);
+    PairSample s;
+    if (m.pointCount > 0) {
+      b2WorldManifold wm;
+      wm.Initialize(&m, xa, fa->GetShape()->m_radius, xb, fb->GetShape()->m_radius);
+      int deepest = 0;
+      for (int k = 1; k < m.pointCount; ++k) {
+        if (wm.separations[k] < wm.separations[deepest]) deepest = k;
+      }
+      s.depth = -static_cast<double>(wm.separations[deepest]);
+      s.point = Vec2(wm.points[deepest].x, wm.points[deepest].y);
+    }
+    if (ta < 0) std::swap(ta, tb);
+    s.a = static_cast<int>(ta - 1);
+    if (tb < 0) {
+      s.box = static_cast<int>(-tb - 1);
+    } else {
+      s.b = static_cast<int>(tb - 1);
+      if (s.a > s.b) std::swap(s.a, s.b);
+    }
+    out.push_back(s);
+  }
+}
+
+}  // namespace wfsim::sim
