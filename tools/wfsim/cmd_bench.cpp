@@ -1,15 +1,200 @@
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "bench_csv.hpp"
+#include "bench_progress.hpp"
+#include "bench_run.hpp"
+#include "bench_spec.hpp"
+#include "bench_sweep.hpp"
 #include "commands.hpp"
 #include "wfsim/errors.hpp"
+#include "wfsim/planner.hpp"
+#include "wfsim/wfi.hpp"
 
 namespace wfsim::cli {
 
-void addBenchCommand(CLI::App& app, Registry& registry) {
-  CLI::App* sub = app.add_subcommand("bench", "(not yet available)");
-  sub->allow_extras();
-  registry.add(sub, [] {
-    throw PlanningError("'bench' is not available yet");
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BenchOptions {
+  std::string maps = "empty-64-64,warehouse-70x46";
+  std::string agents = "50,100,150,200,250";
+  std::string seeds = "1-100";
+  std::string algos = "c-repair,aa-repair,c-sipp,aa-sipp,ecbs,naive";
+  std::string layout = "random";
+  std::string mapDir;
+  std::string shard = "1/1";
+  std::string output;
+  double timeLimit = 30.0;
+  int jobs = 1;
+  bool simulate = false;
+  bool list = false;
+};
+
+// The scenarios/ folder: beside the build folder the binary sits in (build/wfsim ->
+// scenarios/), else the one of the source tree this file was compiled from.
+fs::path defaultMapDir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path beside = exe.parent_path().parent_path() / "scenarios";
+    if (fs::is_directory(beside)) return beside;
+  }
+  const fs::path source = fs::path(__FILE__).parent_path().parent_path().parent_path();
+  if (fs::is_directory(source / "scenarios")) return source / "scenarios";
+  throw InputError("--map-dir", "no scenarios folder found beside the binary; pass --map-dir");
+}
+
+// A --maps item is a name in the map folder ("warehouse-70x46") or a path to a .map file.
+std::map<std::string, bench::LoadedMap> loadMaps(const std::vector<std::string>& items,
+                                                 const std::string& mapDir) {
+  const fs::path dir = mapDir.empty() ? defaultMapDir() : fs::path(mapDir);
+  if (!mapDir.empty() && !fs::is_directory(dir)) {
+    throw InputError("--map-dir", "'" + mapDir + "' is not a folder");
+  }
+  std::map<std::string, bench::LoadedMap> maps;
+  for (const std::string& item : items) {
+    const bool isPath = item.find('/') != std::string::npos || fs::path(item).extension() == ".map";
+    const fs::path file = isPath ? fs::path(item) : dir / (item + ".map");
+    if (!fs::is_regular_file(file)) {
+      throw InputError("--maps", "no map '" + item + "' (looked for " + file.string() + ")");
+    }
+    bench::LoadedMap m;
+    m.name = file.stem().string();
+    m.file = file.filename().string();
+    m.map = loadMovingAiMap(file);
+    if (!maps.emplace(m.name, std::move(m)).second) {
+      throw InputError("--maps", "two maps are named '" + file.stem().string() + "'");
+    }
+  }
+  return maps;
+}
+
+bench::Sweep parseSweep(const BenchOptions& opt,
+                        const std::map<std::string, bench::LoadedMap>& maps) {
+  bench::Sweep sweep;
+  for (const std::string& item : bench::parseNameList(opt.maps, "--maps")) {
+    const bool isPath = item.find('/') != std::string::npos || fs::path(item).extension() == ".map";
+    sweep.maps.push_back(isPath ? fs::path(item).stem().string() : item);
+  }
+  (void)maps;
+  sweep.layout = opt.layout;
+  for (std::uint64_t n : bench::parseNumberList(opt.agents, "--agents")) {
+    if (n < 1 || n > 1'000'000) {
+      throw InputError("--agents", std::to_string(n) + " is not between 1 and 1000000");
+    }
+    sweep.agents.push_back(static_cast<int>(n));
+  }
+  sweep.seeds = bench::parseNumberList(opt.seeds, "--seeds");
+  const std::vector<std::string> known = plannerNames();
+  sweep.algorithms = bench::parseNameList(opt.algos, "--algos");
+  for (const std::string& a : sweep.algorithms) {
+    if (std::find(known.begin(), known.end(), a) == known.end()) {
+      std::string names;
+      for (const std::string& k : known) names += (names.empty() ? "" : ", ") + k;
+      throw InputError("--algos", "unknown algorithm '" + a + "' (one of " + names + ")");
+    }
+  }
+  return sweep;
+}
+
+// Fails early, with exit 2, when a map cannot hold a requested number of agents at all.
+void probeInstances(const bench::Sweep& sweep,
+                    const std::map<std::string, bench::LoadedMap>& maps) {
+  const Layout layout = sweep.layout == "warehouse" ? Layout::kWarehouse : Layout::kRandom;
+  for (const std::string& name : sweep.maps) {
+    const bench::LoadedMap& m = maps.at(name);
+    for (int agents : sweep.agents) {
+      try {
+        (void)generateWellFormed(m.map, m.file, agents, sweep.seeds.front(), layout);
+      } catch (const InputError& e) {
+        throw InputError("--agents", name + ": " + e.what());
+      }
+    }
+  }
+}
+
+int runBench(const BenchOptions& opt) {
+  if (opt.output.empty() && !opt.list) throw InputError("bench", "-o RESULTS.csv is required");
+  const bench::Shard shard = bench::parseShard(opt.shard);
+  const auto maps = loadMaps(bench::parseNameList(opt.maps, "--maps"), opt.mapDir);
+  const bench::Sweep sweep = parseSweep(opt, maps);
+  probeInstances(sweep, maps);
+  const std::vector<bench::RunKey> mine = bench::shardOf(bench::runList(sweep), shard);
+
+  bench::ExistingOutput existing;
+  if (!opt.output.empty()) {
+    if (fs::is_directory(opt.output)) throw InputError("-o", "'" + opt.output + "' is a folder");
+    existing = bench::scanOutput(opt.output);
+  }
+  std::vector<bench::RunKey> todo;
+  for (const bench::RunKey& k : mine) {
+    if (!existing.done.contains(k.id())) todo.push_back(k);
+  }
+  if (opt.list) {
+    for (const bench::RunKey& k : todo) std::cout << k.id() << "\n";
     return kExitOk;
-  });
+  }
+
+  if (existing.tornLastLine) {
+    // Keep only whole lines, so that the rows appended next start on a line of their own.
+    fs::resize_file(opt.output, existing.keepBytes);
+    std::cerr << "bench: dropped the torn last line of " << opt.output << "\n";
+  }
+  bench::CsvAppender output(opt.output);
+  if (!existing.hasHeader) output.append(bench::headerLine());
+  const std::size_t skipped = mine.size() - todo.size();
+  if (skipped > 0) {
+    std::cerr << "bench: " << skipped << " of " << mine.size() << " runs already in " << opt.output
+              << ", skipped\n";
+  }
+
+  bench::Progress progress(std::cerr, todo.size(), stderrIsTerminal());
+  const bench::RunSettings settings{opt.timeLimit, opt.simulate};
+  const bench::SweepTotals totals =
+      bench::runSweep(todo, maps, settings, opt.jobs, output, progress);
+  progress.close();
+  std::cout << "bench: " << totals.runs << " runs (" << skipped << " skipped), " << totals.solved
+            << " solved, " << totals.invalid << " invalid";
+  if (opt.simulate) std::cout << ", " << totals.contacts << " with contacts";
+  std::cout << "; rows in " << opt.output << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app, Registry& registry) {
+  auto opt = std::make_shared<BenchOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "bench", "Run a sweep of planners over generated well-formed instances into a CSV");
+  sub->add_option("--maps", opt->maps, "Map names in --map-dir, or .map paths")
+      ->capture_default_str();
+  sub->add_option("--agents", opt->agents, "Agent counts: list and ranges")->capture_default_str();
+  sub->add_option("--seeds", opt->seeds, "Instance seeds: list and ranges, e.g. 1-100 or 1,5,9-12")
+      ->capture_default_str();
+  sub->add_option("--algos", opt->algos, "Algorithms")->capture_default_str();
+  sub->add_option("--time-limit", opt->timeLimit, "Seconds per run")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--jobs", opt->jobs, "Runs in parallel, one per thread")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+  sub->add_flag("--simulate", opt->simulate, "Execute each solved plan in Box2D, count contacts");
+  sub->add_option("--shard", opt->shard,
+                  "K/N: run every N-th run of the full list from the K-th (K from 1)")
+      ->capture_default_str();
+  sub->add_option("--map-dir", opt->mapDir, "Folder of the maps (default: scenarios/)");
+  sub->add_option("--layout", opt->layout, "Instance layout, as wfsim generate")
+      ->check(CLI::IsMember({"random", "warehouse"}))
+      ->capture_default_str();
+  sub->add_option("-o,--output", opt->output,
+                  "Results CSV; rows already in it are skipped (resume)");
+  sub->add_flag("--list", opt->list, "Print the runs still to do, one a line, and stop");
+  registry.add(sub, [opt] { return runBench(*opt); });
 }
 
 }  // namespace wfsim::cli

@@ -1,0 +1,182 @@
+#include "bench_csv.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <fstream>
+
+#include "wfsim/errors.hpp"
+
+namespace wfsim::bench {
+
+namespace {
+
+std::string quoted(const std::string& text) {
+  std::string clean;
+  for (char c : text) clean += (c == '\n' || c == '\r') ? ' ' : c;
+  if (clean.find_first_of(",\"") == std::string::npos) return clean;
+  std::string out = "\"";
+  for (char c : clean) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string optionalNumber(const std::optional<double>& v) {
+  return v ? formatNumber(*v) : "";
+}
+
+std::string optionalCount(const std::optional<long long>& v) {
+  return v ? std::to_string(*v) : "";
+}
+
+}  // namespace
+
+const std::vector<std::string>& columns() {
+  static const std::vector<std::string> kColumns = {
+      "map",         "layout",         "agents",         "seed",      "algorithm",
+      "solved",      "runtime",        "flowtime",       "makespan",  "lb_flowtime",
+      "lb_makespan", "flowtime_ratio", "makespan_ratio", "verdict",   "conflicts",
+      "errors",      "robot_contacts", "wall_contacts",  "wall_time", "time_limit_hit",
+      "message"};
+  return kColumns;
+}
+
+std::string headerLine() {
+  std::string line;
+  for (const std::string& c : columns()) line += (line.empty() ? "" : ",") + c;
+  return line + "\n";
+}
+
+std::string formatNumber(double value) {
+  char buf[64];
+  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, value);
+  return ec == std::errc() ? std::string(buf, ptr) : "nan";
+}
+
+std::string formatRow(const Row& r) {
+  const std::vector<std::string> fields = {quoted(r.key.map),
+                                           r.key.layout,
+                                           std::to_string(r.key.agents),
+                                           std::to_string(r.key.seed),
+                                           quoted(r.key.algorithm),
+                                           r.solved ? "true" : "false",
+                                           formatNumber(r.runtime),
+                                           optionalNumber(r.flowtime),
+                                           optionalNumber(r.makespan),
+                                           formatNumber(r.lbFlowtime),
+                                           formatNumber(r.lbMakespan),
+                                           optionalNumber(r.flowtimeRatio),
+                                           optionalNumber(r.makespanRatio),
+                                           r.verdict,
+                                           optionalCount(r.conflicts),
+                                           optionalCount(r.errors),
+                                           optionalCount(r.robotContacts),
+                                           optionalCount(r.wallContacts),
+                                           formatNumber(r.wallTime),
+                                           r.timeLimitHit ? "true" : "false",
+                                           quoted(r.message)};
+  std::string line;
+  for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + fields[i];
+  return line + "\n";
+}
+
+std::vector<std::string> splitCsvLine(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool inQuotes = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (inQuotes) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        inQuotes = false;
+      } else {
+        fields.back() += c;
+      }
+    } else if (c == '"') {
+      inQuotes = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+ExistingOutput scanOutput(const std::filesystem::path& path) {
+  ExistingOutput out;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return out;
+  const std::string where = path.string();
+  const std::string header = headerLine();
+  std::string line;
+  std::uintmax_t offset = 0;
+  int lineNo = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (in.eof()) {  // no newline: the torn end of an interrupted write
+      out.tornLastLine = true;
+      break;
+    }
+    const std::uintmax_t next = offset + line.size() + 1;
+    if (lineNo == 1) {
+      if (line + "\n" != header) {
+        throw InputError(where,
+                         "is not a results file of this version (its header differs); "
+                         "write to a new file");
+      }
+      out.hasHeader = true;
+    } else {
+      const std::vector<std::string> f = splitCsvLine(line);
+      if (f.size() != columns().size()) {
+        throw InputError(where + ":" + std::to_string(lineNo),
+                         "has " + std::to_string(f.size()) + " fields, expected " +
+                             std::to_string(columns().size()));
+      }
+      RunKey key;
+      key.map = f[0];
+      key.layout = f[1];
+      try {
+        key.agents = std::stoi(f[2]);
+        key.seed = std::stoull(f[3]);
+      } catch (const std::exception&) {
+        throw InputError(where + ":" + std::to_string(lineNo), "bad agents or seed field");
+      }
+      key.algorithm = f[4];
+      out.done.insert(key.id());
+    }
+    offset = next;
+  }
+  out.keepBytes = offset;
+  return out;
+}
+
+CsvAppender::CsvAppender(const std::filesystem::path& path) : path_(path) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw InputError(path.string(), std::string("cannot open: ") + std::strerror(errno));
+}
+
+CsvAppender::~CsvAppender() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void CsvAppender::append(const std::string& line) {
+  std::size_t written = 0;
+  while (written < line.size()) {
+    const ssize_t n = ::write(fd_, line.data() + written, line.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      throw InputError(path_.string(), std::string("cannot write: ") + std::strerror(errno));
+    }
+    written += static_cast<std::size_t>(n);
+  }
+}
+
+}  // namespace wfsim::bench

@@ -1,0 +1,67 @@
+#pragma once
+
+// The results CSV: one row per run, appended one whole line at a time so that an interrupted
+// sweep leaves at most one torn last line, which the next run drops.
+
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "bench_spec.hpp"
+
+namespace wfsim::bench {
+
+struct Row {
+  RunKey key;
+  bool solved = false;
+  double runtime = 0.0;                      // the planner's own figure, seconds
+  std::optional<double> flowtime, makespan;  // solved runs only
+  double lbFlowtime = 0.0;
+  double lbMakespan = 0.0;
+  std::optional<double> flowtimeRatio, makespanRatio;
+  std::string verdict;  // valid | invalid | empty when unsolved
+  std::optional<long long> conflicts, errors;
+  std::optional<long long> robotContacts, wallContacts;  // --simulate only
+  double wallTime = 0.0;  // seconds around solve(), measured by the harness
+  bool timeLimitHit = false;
+  std::string message;
+};
+
+const std::vector<std::string>& columns();
+std::string headerLine();               // with the newline
+std::string formatRow(const Row& row);  // one line, with the newline
+
+// Splits one CSV line (RFC 4180 quoting, no embedded newlines).
+std::vector<std::string> splitCsvLine(const std::string& line);
+// The shortest text that reads back as exactly this double.
+std::string formatNumber(double value);
+
+// What an existing output file already holds.
+struct ExistingOutput {
+  std::set<std::string> done;    // RunKey::id() of every complete row
+  std::uintmax_t keepBytes = 0;  // the file up to its last complete line
+  bool tornLastLine = false;
+  bool hasHeader = false;
+};
+
+// Reads `path` (missing or empty: nothing done). Throws InputError when it is not a results CSV
+// of these columns or a complete line is malformed.
+ExistingOutput scanOutput(const std::filesystem::path& path);
+
+// Appends whole lines with one write(2) each to a file opened O_APPEND.
+class CsvAppender {
+ public:
+  explicit CsvAppender(const std::filesystem::path& path);
+  ~CsvAppender();
+  CsvAppender(const CsvAppender&) = delete;
+  CsvAppender& operator=(const CsvAppender&) = delete;
+  void append(const std::string& line);
+
+ private:
+  std::filesystem::path path_;
+  int fd_ = -1;
+};
+
+}  // namespace wfsim::bench

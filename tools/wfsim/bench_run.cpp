@@ -1,0 +1,104 @@
+#include "bench_run.hpp"
+
+#include <chrono>
+#include <exception>
+
+#include "wfsim/errors.hpp"
+#include "wfsim/lower_bounds.hpp"
+#include "wfsim/planner.hpp"
+#include "wfsim/sim/simulator.hpp"
+#include "wfsim/validator.hpp"
+#include "wfsim/wfi.hpp"
+
+namespace wfsim::bench {
+
+namespace {
+
+Layout layoutOf(const std::string& name) {
+  return name == "warehouse" ? Layout::kWarehouse : Layout::kRandom;
+}
+
+std::string join(const std::string& a, const std::string& b) {
+  return a.empty() ? b : a + "; " + b;
+}
+
+void validateInto(Row& row, const Scenario& scenario, Plan& plan) {
+  try {
+    matchScheduleToScenario(plan, scenario, row.key.algorithm);
+    const ValidationReport report = validatePlan(scenario, plan);
+    row.verdict = report.valid() ? "valid" : "invalid";
+    row.conflicts = static_cast<long long>(report.conflicts.size());
+    row.errors = static_cast<long long>(report.errors.size());
+    if (!report.errors.empty()) row.message = join(row.message, report.errors.front());
+  } catch (const std::exception& e) {
+    row.verdict = "invalid";
+    row.message = join(row.message, std::string("validate: ") + e.what());
+  }
+}
+
+void simulateInto(Row& row, const Scenario& scenario, const Plan& plan) {
+  try {
+    const sim::SimResult result = sim::simulate(scenario, plan, sim::SimOptions{});
+    row.robotContacts = result.robotContacts;
+    row.wallContacts = result.wallContacts;
+  } catch (const std::exception& e) {
+    row.message = join(row.message, std::string("simulate: ") + e.what());
+  }
+}
+
+}  // namespace
+
+Row runOne(const RunKey& key, const LoadedMap& map, const RunSettings& settings) {
+  Row row;
+  row.key = key;
+  Scenario scenario;
+  try {
+    scenario = generateWellFormed(map.map, map.file, key.agents, key.seed, layoutOf(key.layout));
+  } catch (const std::exception& e) {
+    row.message = std::string("generate: ") + e.what();
+    return row;
+  }
+  const LowerBounds lb = lowerBounds(scenario);
+  row.lbFlowtime = lb.flowtime;
+  row.lbMakespan = lb.makespan;
+
+  PlannerOptions options;
+  options.timeLimit = settings.timeLimit;
+  Plan plan;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    // A fresh planner per run: no state is shared between runs or threads.
+    auto planner = makePlanner(key.algorithm);
+    plan = planner->solve(scenario, options);
+  } catch (const std::exception& e) {
+    row.wallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    row.runtime = row.wallTime;
+    row.message = e.what();
+    return row;
+  }
+  row.wallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  row.runtime = plan.stats.number("runtime", row.wallTime);
+  const StatValue* solved = plan.stats.find("solved");
+  row.solved = solved && std::holds_alternative<bool>(*solved) && std::get<bool>(*solved);
+  row.timeLimitHit = plan.stats.number("time_limit_hit", 0.0) != 0.0;
+  if (const StatValue* m = plan.stats.find("message")) {
+    if (const std::string* text = std::get_if<std::string>(m)) row.message = *text;
+  }
+  // Success means within the limit, whatever the planner's own clock said.
+  if (row.solved && row.wallTime > settings.timeLimit) {
+    row.solved = false;
+    row.timeLimitHit = true;
+    row.message = join(row.message, "finished after the time limit");
+  }
+  if (!row.solved) return row;
+
+  row.flowtime = flowtimeOf(plan);
+  row.makespan = makespanOf(plan);
+  row.flowtimeRatio = lb.flowtime > 0.0 ? *row.flowtime / lb.flowtime : 1.0;
+  row.makespanRatio = lb.makespan > 0.0 ? *row.makespan / lb.makespan : 1.0;
+  validateInto(row, scenario, plan);
+  if (settings.simulate) simulateInto(row, scenario, plan);
+  return row;
+}
+
+}  // namespace wfsim::bench

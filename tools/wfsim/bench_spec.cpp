@@ -1,0 +1,118 @@
+#include "bench_spec.hpp"
+
+#include <charconv>
+#include <set>
+
+#include "wfsim/errors.hpp"
+
+namespace wfsim::bench {
+
+namespace {
+
+// Guards against "1-1000000000000" filling the memory.
+constexpr std::uint64_t kMaxListSize = 1'000'000;
+
+std::vector<std::string> splitCommas(const std::string& text) {
+  std::vector<std::string> items;
+  std::size_t begin = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', begin);
+    items.push_back(text.substr(begin, comma - begin));
+    if (comma == std::string::npos) return items;
+    begin = comma + 1;
+  }
+}
+
+std::uint64_t parseNumber(const std::string& text, const std::string& where,
+                          const std::string& item) {
+  std::uint64_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (text.empty() || ec != std::errc() || ptr != end) {
+    throw InputError(where, "'" + item + "' is not a non-negative integer or range A-B");
+  }
+  return value;
+}
+
+}  // namespace
+
+std::string RunKey::id() const {
+  return map + "," + layout + "," + std::to_string(agents) + "," + std::to_string(seed) + "," +
+         algorithm;
+}
+
+std::vector<std::uint64_t> parseNumberList(const std::string& text, const std::string& where) {
+  if (text.empty()) throw InputError(where, "the list is empty");
+  std::vector<std::uint64_t> values;
+  std::set<std::uint64_t> seen;
+  for (const std::string& item : splitCommas(text)) {
+    if (item.empty()) throw InputError(where, "empty item in '" + text + "'");
+    const std::size_t dash = item.find('-', 1);
+    const std::uint64_t lo = parseNumber(item.substr(0, dash), where, item);
+    const std::uint64_t hi =
+        dash == std::string::npos ? lo : parseNumber(item.substr(dash + 1), where, item);
+    if (hi < lo) throw InputError(where, "range '" + item + "' runs backwards");
+    if (hi - lo >= kMaxListSize || values.size() + (hi - lo) >= kMaxListSize) {
+      throw InputError(where, "more than " + std::to_string(kMaxListSize) + " values");
+    }
+    for (std::uint64_t v = lo;; ++v) {
+      if (!seen.insert(v).second) {
+        throw InputError(where, std::to_string(v) + " is listed twice");
+      }
+      values.push_back(v);
+      if (v == hi) break;
+    }
+  }
+  return values;
+}
+
+std::vector<std::string> parseNameList(const std::string& text, const std::string& where) {
+  if (text.empty()) throw InputError(where, "the list is empty");
+  std::vector<std::string> names = splitCommas(text);
+  std::set<std::string> seen;
+  for (const std::string& name : names) {
+    if (name.empty()) throw InputError(where, "empty item in '" + text + "'");
+    if (!seen.insert(name).second) throw InputError(where, "'" + name + "' is listed twice");
+  }
+  return names;
+}
+
+Shard parseShard(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  const std::string usage = "'" + text + "' is not K/N with 1 <= K <= N";
+  if (slash == std::string::npos) throw InputError("--shard", usage);
+  std::uint64_t k = 0, n = 0;
+  try {
+    k = parseNumber(text.substr(0, slash), "--shard", text);
+    n = parseNumber(text.substr(slash + 1), "--shard", text);
+  } catch (const InputError&) {
+    throw InputError("--shard", usage);
+  }
+  if (k < 1 || n < 1 || k > n || n > 1'000'000) throw InputError("--shard", usage);
+  return Shard{static_cast<int>(k), static_cast<int>(n)};
+}
+
+std::vector<RunKey> runList(const Sweep& sweep) {
+  std::vector<RunKey> runs;
+  for (const std::string& map : sweep.maps) {
+    for (int agents : sweep.agents) {
+      for (std::uint64_t seed : sweep.seeds) {
+        for (const std::string& algorithm : sweep.algorithms) {
+          runs.push_back(RunKey{map, sweep.layout, agents, seed, algorithm});
+        }
+      }
+    }
+  }
+  return runs;
+}
+
+std::vector<RunKey> shardOf(const std::vector<RunKey>& runs, Shard shard) {
+  std::vector<RunKey> mine;
+  for (std::size_t i = static_cast<std::size_t>(shard.index - 1); i < runs.size();
+       i += static_cast<std::size_t>(shard.count)) {
+    mine.push_back(runs[i]);
+  }
+  return mine;
+}
+
+}  // namespace wfsim::bench

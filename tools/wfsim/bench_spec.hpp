@@ -1,0 +1,51 @@
+#pragma once
+
+// The run list of a sweep: which (map, layout, agents, seed, algorithm) runs exist, in which
+// fixed order, and which of them a shard takes.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace wfsim::bench {
+
+// One run of the sweep. Its identity is everything that decides the instance and the planner.
+struct RunKey {
+  std::string map;  // map name, the file stem
+  std::string layout;
+  int agents = 0;
+  std::uint64_t seed = 0;
+  std::string algorithm;
+
+  // A stable text form, used to match finished rows on resume.
+  std::string id() const;
+  bool operator==(const RunKey&) const = default;
+};
+
+struct Shard {
+  int index = 1;  // 1-based: shard K of N takes runs K, K + N, K + 2N, ... (1-based)
+  int count = 1;
+};
+
+// "1-100", "1,5,9-12": values in the order given; ranges ascend. Throws InputError(where, ...) on
+// empty items, reversed or huge ranges, duplicates and non-numbers.
+std::vector<std::uint64_t> parseNumberList(const std::string& text, const std::string& where);
+// "a,b,c": non-empty names without duplicates.
+std::vector<std::string> parseNameList(const std::string& text, const std::string& where);
+// "K/N" with 1 <= K <= N.
+Shard parseShard(const std::string& text);
+
+struct Sweep {
+  std::vector<std::string> maps;
+  std::string layout = "random";
+  std::vector<int> agents;
+  std::vector<std::uint64_t> seeds;
+  std::vector<std::string> algorithms;
+};
+
+// Every run, map-major, then agents, seeds and algorithms in the order given: the same list on
+// every machine, so shards are disjoint and together complete.
+std::vector<RunKey> runList(const Sweep& sweep);
+std::vector<RunKey> shardOf(const std::vector<RunKey>& runs, Shard shard);
+
+}  // namespace wfsim::bench
