@@ -1,19 +1,147 @@
+// Prioritized planning with SIPP: C-SIPP(m) and AA-SIPP(m) (Yakovlev & Andreychuk 2017), with
+// the start reservations of revised prioritized planning (Cap et al. 2015) and optional
+// re-prioritisation when an agent fails.
+
+#include <string>
+#include <vector>
+
 #include "planners.hpp"
+#include "sipp_geometry.hpp"
+#include "sipp_search.hpp"
 #include "wfsim/errors.hpp"
+#include "wfsim/motion_index.hpp"
+#include "wfsim/rng.hpp"
 
 namespace wfsim {
 
 namespace {
 
+using sipp::SearchResult;
+
+// One pass over a priority order.
+struct Attempt {
+  SearchResult::Status status = SearchResult::Status::kFound;
+  int failedAt = -1;  // position in the order of the agent that found no trajectory
+  std::vector<Trajectory> trajectories;
+  std::vector<long long> expansions;  // by agent
+  long long totalExpansions = 0;
+  long long totalIntervals = 0;
+};
+
 class SippPlanner : public Planner {
  public:
   explicit SippPlanner(bool anyAngle) : anyAngle_(anyAngle) {}
   std::string name() const override { return anyAngle_ ? "aa-sipp" : "c-sipp"; }
-  Plan solve(const Scenario& scenario, const PlannerOptions&) override {
-    return failedPlan(scenario, name(), 0.0, "not implemented yet");
+
+  Plan solve(const Scenario& scenario, const PlannerOptions& options) override {
+    const Deadline deadline(options.timeLimit);
+    const std::string& mode = options.reschedule;
+    if (mode != "none" && mode != "rule-based" && mode != "random") {
+      throw InputError("--reschedule",
+                       "unknown mode '" + mode + "' (one of none, rule-based, random)");
+    }
+    std::vector<int> order = priorityOrder(scenario, options);
+    const int n = static_cast<int>(scenario.agents.size());
+    // A different stream from the one --order random drew from.
+    Rng rng(options.seed ^ 0x5deece66dULL);
+    sipp::SafeIntervalSpace space(scenario.map);
+    sipp::SippSearch search(scenario.map, anyAngle_);
+    long long expansions = 0, intervals = 0;
+    const int maxAttempts = mode == "none" ? 1 : 4 * n + 10;
+    for (int attempt = 0;; ++attempt) {
+      Attempt a = plan(scenario, order, space, search, deadline);
+      expansions += a.totalExpansions;
+      intervals += a.totalIntervals;
+      if (a.status == SearchResult::Status::kFound) {
+        Plan result;
+        for (int i = 0; i < n; ++i) {
+          AgentPlan agent{scenario.agents[i].name, std::move(a.trajectories[i]), {}};
+          agent.stats.set("expansions", a.expansions[i]);
+          result.schedule.push_back(std::move(agent));
+        }
+        setStats(result, expansions, intervals, attempt, false);
+        fillCommonStatistics(result, scenario, name(), true, deadline.elapsed());
+        return result;
+      }
+      const int failed = a.failedAt >= 0 ? order[a.failedAt] : -1;
+      const std::string who =
+          failed >= 0 ? "agent '" + scenario.agents[failed].name + "'" : "the planner";
+      if (a.status == SearchResult::Status::kTimeLimit) {
+        return failure(scenario, deadline,
+                       "time limit hit while planning " + who + " (attempt " +
+                           std::to_string(attempt + 1) + ")",
+                       expansions, intervals, attempt, true);
+      }
+      std::string message = who + " (priority " + std::to_string(a.failedAt + 1) + " of " +
+                            std::to_string(n) + ") found no trajectory";
+      // First in the order, the agent faced only reserved starts: no order can help it.
+      if (mode == "none" || attempt + 1 >= maxAttempts ||
+          (mode == "rule-based" && a.failedAt == 0)) {
+        if (mode != "none") message += " after " + std::to_string(attempt + 1) + " orders";
+        return failure(scenario, deadline, message, expansions, intervals, attempt, false);
+      }
+      if (mode == "rule-based") {
+        order.erase(order.begin() + a.failedAt);
+        order.insert(order.begin(), failed);
+      } else {
+        rng.shuffle(order);
+      }
+    }
   }
 
  private:
+  Attempt plan(const Scenario& scenario, const std::vector<int>& order,
+               sipp::SafeIntervalSpace& space, sipp::SippSearch& search,
+               const Deadline& deadline) const {
+    const GridMap& map = scenario.map;
+    const std::size_t n = scenario.agents.size();
+    Attempt a;
+    a.trajectories.resize(n);
+    a.expansions.assign(n, 0);
+    MotionIndex index(map.width(), map.height());
+    sipp::ReservedDiscs reserved(map);
+    for (const Agent& agent : scenario.agents) reserved.reserve(agent.start, agent.radius);
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const int i = order[k];
+      const Agent& agent = scenario.agents[i];
+      if (deadline.passed()) {
+        a.status = SearchResult::Status::kTimeLimit;
+        a.failedAt = static_cast<int>(k);
+        return a;
+      }
+      reserved.release(agent.start);
+      space.reset(index, reserved, agent.radius, agent.speed);
+      SearchResult r = search.run(space, agent.start, agent.goal, deadline);
+      a.expansions[i] = r.expansions;
+      a.totalExpansions += r.expansions;
+      a.totalIntervals += r.intervals;
+      if (r.status != SearchResult::Status::kFound) {
+        a.status = r.status;
+        a.failedAt = static_cast<int>(k);
+        return a;
+      }
+      index.add(i, anyAngle_ ? sipp::densified(r.trajectory) : r.trajectory, agent.radius);
+      a.trajectories[i] = std::move(r.trajectory);
+    }
+    return a;
+  }
+
+  static void setStats(Plan& plan, long long expansions, long long intervals, int reschedules,
+                       bool timeLimitHit) {
+    plan.stats.set("expansions", expansions);
+    plan.stats.set("safe_intervals", intervals);
+    plan.stats.set("reschedules", static_cast<long long>(reschedules));
+    plan.stats.set("time_limit_hit", timeLimitHit);
+  }
+
+  Plan failure(const Scenario& scenario, const Deadline& deadline, const std::string& message,
+               long long expansions, long long intervals, int reschedules,
+               bool timeLimitHit) const {
+    Plan plan = failedPlan(scenario, name(), deadline.elapsed(), message);
+    setStats(plan, expansions, intervals, reschedules, timeLimitHit);
+    return plan;
+  }
+
   bool anyAngle_;
 };
 

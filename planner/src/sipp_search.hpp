@@ -1,0 +1,106 @@
+#pragma once
+
+// SIPP (Phillips & Likhachev 2011) in continuous time for one agent against fixed trajectories:
+// the domain (SafeIntervalSpace: safe intervals of cells and earliest timed moves) is kept apart
+// from the search (SippSearch: A* over (cell, safe interval) states).
+
+#include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "sipp_geometry.hpp"
+#include "wfsim/grid_map.hpp"
+#include "wfsim/motion_index.hpp"
+#include "wfsim/planner.hpp"
+#include "wfsim/trajectory.hpp"
+
+namespace wfsim::sipp {
+
+// One agent's states: every safe interval of every cell, created the first time the cell is
+// reached. A state's id indexes flat arrays; a cell's intervals have consecutive ids.
+class SafeIntervalSpace {
+ public:
+  explicit SafeIntervalSpace(const GridMap& map);
+
+  // Starts a new agent against `index` (higher-priority trajectories) and `reserved` (start
+  // discs of the agents not yet planned); both must outlive the agent's search.
+  void reset(const MotionIndex& index, const ReservedDiscs& reserved, double radius, double speed);
+
+  const GridMap& map() const { return map_; }
+  double radius() const { return radius_; }
+  double speed() const { return speed_; }
+
+  // The ids [first, last) of the safe intervals of a cell, sorted by time.
+  std::pair<int, int> intervalsOf(int cell);
+  const Interval& interval(int id) const { return intervals_[id]; }
+  int cellOf(int id) const { return cellOfState_[id]; }
+  int stateCount() const { return static_cast<int>(intervals_.size()); }
+
+  // Whether the swept disc of a straight move keeps clear of walls and reserved discs.
+  bool moveClear(int from, int to, bool cardinal) const;
+  // The earliest departure in [earliest, latest] from cell `from` to cell `to` taking `duration`
+  // that is collision-free against the fixed trajectories.
+  std::optional<double> earliestDeparture(int from, int to, double duration, double earliest,
+                                          double latest);
+
+ private:
+  const GridMap& map_;
+  const MotionIndex* index_ = nullptr;
+  const ReservedDiscs* reserved_ = nullptr;
+  double radius_ = 0.0;
+  double speed_ = 1.0;
+  std::uint32_t run_ = 0;
+  std::vector<std::uint32_t> cellRun_;  // by cell: the run its intervals belong to
+  std::vector<int> firstState_;         // by cell
+  std::vector<int> lastState_;          // by cell
+  std::vector<Interval> intervals_;     // by state
+  std::vector<int> cellOfState_;        // by state
+  IntervalQueries queries_;
+};
+
+struct SearchResult {
+  enum class Status { kFound, kNoPath, kTimeLimit };
+  Status status = Status::kNoPath;
+  Trajectory trajectory;  // waypoints at cell centres, waits as two equal consecutive positions
+  long long expansions = 0;
+  long long intervals = 0;  // safe intervals created for this agent
+};
+
+// A* over (cell, safe interval) states. c-sipp moves between 4-neighbours; any-angle adds
+// Theta*-style moves from a state's parent to the neighbour, when the disc sees it. Buffers are
+// reused from one agent to the next.
+class SippSearch {
+ public:
+  SippSearch(const GridMap& map, bool anyAngle);
+
+  SearchResult run(SafeIntervalSpace& space, Cell start, Cell goal, const Deadline& deadline);
+
+ private:
+  struct OpenNode {
+    double f;
+    double g;
+    int state;
+  };
+  void computeDistances(int goal);
+  double heuristic(int cell) const;
+  void grow(int states);
+  void relax(SafeIntervalSpace& space, int from, int to);
+  void push(int state, double g, double h);
+  static bool later(const OpenNode& x, const OpenNode& y);
+
+  const GridMap& map_;
+  bool anyAngle_;
+  double speed_ = 1.0;
+  int goal_ = -1;
+  std::vector<int> distance_;  // 4-connected steps to the goal, -1 when unreachable
+  std::vector<int> queue_;
+  std::vector<double> g_;       // earliest arrival, by state
+  std::vector<double> depart_;  // departure from the parent's cell, by state
+  std::vector<int> parent_;     // by state
+  std::vector<std::uint8_t> closed_;
+  std::vector<OpenNode> open_;  // binary heap
+  std::vector<int> chain_;
+};
+
+}  // namespace wfsim::sipp
