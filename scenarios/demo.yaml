@@ -1,0 +1,43 @@
+# wfsim generate --map scenarios/warehouse-70x46.map --agents 40 --seed 7 --layout warehouse
+map: warehouse-70x46.map
+agents:
+  - {name: agent0, start: [67, 31], goal: [31, 16]}
+  - {name: agent1, start: [61, 40], goal: [43, 21]}
+  - {name: agent2, start: [3, 43], goal: [33, 30]}
+  - {name: agent3, start: [66, 5], goal: [18, 16]}
+  - {name: agent4, start: [1, 33], goal: [19, 24]}
+  - {name: agent5, start: [9, 30], goal: [31, 13]}
+  - {name: agent6, start: [1, 22], goal: [28, 24]}
+  - {name: agent7, start: [69, 6], goal: [17, 13]}
+  - {name: agent8, start: [66, 16], goal: [39, 40]}
+  - {name: agent9, start: [69, 43], goal: [21, 8]}
+  - {name: agent10, start: [62, 23], goal: [37, 13]}
+  - {name: agent11, start: [62, 24], goal: [56, 29]}
+  - {name: agent12, start: [64, 24], goal: [31, 24]}
+  - {name: agent13, start: [66, 37], goal: [26, 13]}
+  - {name: agent14, start: [69, 9], goal: [43, 37]}
+  - {name: agent15, start: [1, 14], goal: [41, 13]}
+  - {name: agent16, start: [9, 3], goal: [25, 5]}
+  - {name: agent17, start: [0, 16], goal: [12, 38]}
+  - {name: agent18, start: [2, 0], goal: [23, 37]}
+  - {name: agent19, start: [67, 30], goal: [28, 37]}
+  - {name: agent20, start: [5, 32], goal: [29, 16]}
+  - {name: agent21, start: [60, 9], goal: [14, 32]}
+  - {name: agent22, start: [9, 24], goal: [54, 24]}
+  - {name: agent23, start: [62, 19], goal: [36, 23]}
+  - {name: agent24, start: [61, 27], goal: [54, 37]}
+  - {name: agent25, start: [58, 0], goal: [15, 16]}
+  - {name: agent26, start: [4, 9], goal: [39, 13]}
+  - {name: agent27, start: [63, 25], goal: [19, 5]}
+  - {name: agent28, start: [61, 31], goal: [32, 16]}
+  - {name: agent29, start: [2, 39], goal: [50, 16]}
+  - {name: agent30, start: [8, 8], goal: [38, 13]}
+  - {name: agent31, start: [2, 29], goal: [43, 5]}
+  - {name: agent32, start: [7, 12], goal: [17, 37]}
+  - {name: agent33, start: [10, 31], goal: [24, 32]}
+  - {name: agent34, start: [65, 23], goal: [41, 21]}
+  - {name: agent35, start: [63, 30], goal: [50, 8]}
+  - {name: agent36, start: [61, 6], goal: [24, 8]}
+  - {name: agent37, start: [5, 14], goal: [22, 13]}
+  - {name: agent38, start: [59, 37], goal: [25, 29]}
+  - {name: agent39, start: [6, 17], goal: [12, 39]}
