@@ -1,14 +1,313 @@
+// ECBS (Barer, Sharon, Stern and Felner, SoCS 2014): conflict-based search whose two levels are
+// focal searches with the same factor w, so the flowtime is within w of the optimum.
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "ecbs_focal.hpp"
+#include "ecbs_grid.hpp"
+#include "ecbs_low_level.hpp"
 #include "planners.hpp"
+#include "wfsim/lower_bounds.hpp"
 
 namespace wfsim {
 
 namespace {
 
+using ecbs::Constraint;
+using ecbs::Path;
+
+// A constraint-tree node stores only what it changes: one agent's new constraint, path and lower
+// bound; the rest is its parent's. The sums make the focal keys without walking the tree.
+struct TreeNode {
+  int parent = -1;
+  int agent = -1;  // -1 at the root
+  Constraint constraint;
+  int path = -1;  // into the path pool
+  int lowerBound = 0;
+  int cost = 0;  // flowtime in steps
+  int lowerBoundSum = 0;
+  long long conflicts = 0;
+  bool closed = false;
+};
+
+// High-level focal order: fewer conflicts, then lower cost, then age.
+struct TreeKey {
+  long long conflicts;
+  int cost;
+  int id;
+  auto operator<=>(const TreeKey&) const = default;
+};
+
+struct Outcome {
+  enum Status { kSolved, kNoSolution, kTimeLimit };
+  Status status = kNoSolution;
+  std::string message;
+  std::vector<const Path*> paths;
+  int lowerBound = 0;
+  long long highExpansions = 0;
+  long long highGenerated = 0;
+  long long lowSearches = 0;
+  long long lowExpansions = 0;
+  long long rootConflicts = 0;
+};
+
+class HighLevel {
+ public:
+  HighLevel(const Scenario& scenario, double w, const Deadline& deadline)
+      : scenario_(scenario),
+        w_(w),
+        deadline_(deadline),
+        graph_(scenario.map),
+        table_(graph_),
+        low_(graph_) {
+    const std::size_t n = scenario.agents.size();
+    for (const Agent& a : scenario.agents) {
+      start_.push_back(scenario.map.index(a.start));
+      goal_.push_back(scenario.map.index(a.goal));
+      h_.push_back(bfsDistances(scenario.map, a.goal));
+    }
+    rootPath_.assign(n, -1);
+    rootLb_.assign(n, 0);
+    curPath_.assign(n, -1);
+    curLb_.assign(n, 0);
+    tablePath_.assign(n, -1);
+    stamp_.assign(n, 0);
+  }
+
+  Outcome run() {
+    Outcome out;
+    if (!plantRoot(out)) return finish(out);
+    ecbs::FocalLists<TreeKey> lists;
+    lists.reset(w_);
+    lists.addOpen(nodes_[0].lowerBoundSum);
+    lists.push(nodes_[0].cost, TreeKey{nodes_[0].conflicts, nodes_[0].cost, 0});
+    const auto live = [this](const TreeKey& k) { return !nodes_[k.id].closed; };
+    std::vector<Constraint> constraints;
+    std::vector<const Path*> view(start_.size());
+    while (true) {
+      if (deadline_.passed()) return timeLimit(out);
+      const auto key = lists.pop(live);
+      if (!key) {
+        out.status = Outcome::kNoSolution;
+        out.message = "the constraint tree ran out of nodes";
+        return finish(out);
+      }
+      const int id = key->id;
+      const int bestLowerBound = lists.fmin();
+      nodes_[id].closed = true;
+      lists.removeOpen(nodes_[id].lowerBoundSum);
+      ++out.highExpansions;
+      load(id);
+      for (std::size_t a = 0; a < view.size(); ++a) view[a] = &pool_[curPath_[a]];
+      const ecbs::GridConflict conflict = ecbs::firstConflict(view, table_, graph_);
+      if (!conflict.found) {
+        out.status = Outcome::kSolved;
+        out.paths = view;
+        out.lowerBound = bestLowerBound;
+        return finish(out);
+      }
+      const TreeNode parent = nodes_[id];
+      for (int side = 0; side < 2; ++side) {
+        const int agent = side == 0 ? conflict.a : conflict.b;
+        Constraint c;
+        c.edge = conflict.edge;
+        c.t = conflict.t;
+        c.cell = side == 0 || !conflict.edge ? conflict.cell : conflict.to;
+        c.to = !conflict.edge ? -1 : side == 0 ? conflict.to : conflict.cell;
+        constraints.clear();
+        constraints.push_back(c);
+        for (int n = id; n > 0; n = nodes_[n].parent) {
+          if (nodes_[n].agent == agent) constraints.push_back(nodes_[n].constraint);
+        }
+        // The table holds the parent's solution; leave this agent out while it replans.
+        const Path& old = pool_[curPath_[agent]];
+        table_.remove(old);
+        const long long oldConflicts = table_.conflicts(old);
+        ecbs::LowLevelResult r =
+            low_.search(start_[agent], goal_[agent], h_[agent], constraints, table_, w_, deadline_);
+        ++out.lowSearches;
+        const long long newConflicts =
+            r.status == ecbs::LowLevelResult::kFound ? table_.conflicts(r.path) : 0;
+        table_.add(old);
+        if (r.status == ecbs::LowLevelResult::kTimeLimit) return timeLimit(out);
+        if (r.status != ecbs::LowLevelResult::kFound) continue;
+        TreeNode child;
+        child.parent = id;
+        child.agent = agent;
+        child.constraint = c;
+        // More constraints cannot make the agent's optimum cheaper, so the parent's bound holds.
+        child.lowerBound = std::max(curLb_[agent], r.lowerBound);
+        child.cost = parent.cost - ecbs::arrival(old) + ecbs::arrival(r.path);
+        child.lowerBoundSum = parent.lowerBoundSum - curLb_[agent] + child.lowerBound;
+        child.conflicts = parent.conflicts - oldConflicts + newConflicts;
+        child.path = static_cast<int>(pool_.size());
+        pool_.push_back(std::move(r.path));
+        const int childId = static_cast<int>(nodes_.size());
+        nodes_.push_back(child);
+        ++out.highGenerated;
+        lists.addOpen(child.lowerBoundSum);
+        lists.push(child.cost, TreeKey{child.conflicts, child.cost, childId});
+      }
+    }
+  }
+
+ private:
+  // Plans the agents one by one, each avoiding the conflicts it can with those planned before.
+  bool plantRoot(Outcome& out) {
+    TreeNode root;
+    const std::vector<Constraint> none;
+    for (std::size_t a = 0; a < start_.size(); ++a) {
+      ecbs::LowLevelResult r = low_.search(start_[a], goal_[a], h_[a], none, table_, w_, deadline_);
+      ++out.lowSearches;
+      if (r.status == ecbs::LowLevelResult::kTimeLimit || deadline_.passed()) {
+        timeLimit(out);
+        return false;
+      }
+      if (r.status != ecbs::LowLevelResult::kFound) {
+        out.status = Outcome::kNoSolution;
+        out.message = "agent '" + scenario_.agents[a].name + "' cannot reach its goal";
+        return false;
+      }
+      root.conflicts += table_.conflicts(r.path);
+      root.cost += ecbs::arrival(r.path);
+      root.lowerBoundSum += r.lowerBound;
+      rootLb_[a] = r.lowerBound;
+      rootPath_[a] = static_cast<int>(pool_.size());
+      tablePath_[a] = rootPath_[a];
+      table_.add(r.path);
+      pool_.push_back(std::move(r.path));
+    }
+    out.rootConflicts = root.conflicts;
+    nodes_.push_back(root);
+    return true;
+  }
+
+  // Makes curPath_/curLb_ the solution of node `id` and the table hold exactly those paths.
+  void load(int id) {
+    if (++generation_ == 0) {
+      std::fill(stamp_.begin(), stamp_.end(), 0);
+      generation_ = 1;
+    }
+    for (int n = id; n > 0; n = nodes_[n].parent) {
+      const TreeNode& node = nodes_[n];
+      if (stamp_[node.agent] == generation_) continue;  // a deeper node replanned it later
+      stamp_[node.agent] = generation_;
+      curPath_[node.agent] = node.path;
+      curLb_[node.agent] = node.lowerBound;
+    }
+    for (std::size_t a = 0; a < start_.size(); ++a) {
+      if (stamp_[a] != generation_) {
+        curPath_[a] = rootPath_[a];
+        curLb_[a] = rootLb_[a];
+      }
+      if (tablePath_[a] != curPath_[a]) {
+        table_.remove(pool_[tablePath_[a]]);
+        table_.add(pool_[curPath_[a]]);
+        tablePath_[a] = curPath_[a];
+      }
+    }
+  }
+
+  Outcome& timeLimit(Outcome& out) {
+    out.status = Outcome::kTimeLimit;
+    std::ostringstream msg;
+    msg << "time limit of " << deadline_.elapsed() << " s reached";
+    out.message = msg.str();
+    return finish(out);
+  }
+
+  Outcome& finish(Outcome& out) {
+    out.lowExpansions = low_.expansions();
+    return out;
+  }
+
+  const Scenario& scenario_;
+  double w_;
+  const Deadline& deadline_;
+  ecbs::GridGraph graph_;
+  ecbs::ConflictTable table_;
+  ecbs::LowLevel low_;
+  std::vector<int> start_, goal_;
+  std::vector<std::vector<int>> h_;  // true distance to each agent's goal, by backward BFS
+  std::vector<Path> pool_;           // every path found; tree nodes refer to them by index
+  std::vector<TreeNode> nodes_;
+  std::vector<int> rootPath_, rootLb_;
+  std::vector<int> curPath_, curLb_;  // the solution of the node last loaded
+  std::vector<int> tablePath_;        // the path of each agent now in table_
+  std::vector<std::uint32_t> stamp_;
+  std::uint32_t generation_ = 0;
+};
+
+// ECBS's discrete model keeps discs apart only up to this radius: two agents turning a corner one
+// behind the other come within sqrt(2)/2 of each other.
+constexpr double kMaxRadius = kDefaultRadius + 1e-12;
+
+std::string checkAgents(const Scenario& scenario) {
+  const std::vector<Agent>& agents = scenario.agents;
+  for (const Agent& a : agents) {
+    if (a.speed != agents.front().speed) {
+      std::ostringstream msg;
+      msg << "ecbs needs equal speeds: agent '" << agents.front().name << "' has "
+          << agents.front().speed << ", agent '" << a.name << "' has " << a.speed;
+      return msg.str();
+    }
+    if (a.radius > kMaxRadius) {
+      std::ostringstream msg;
+      msg << "ecbs keeps agents apart only for radii up to sqrt(2)/4; agent '" << a.name
+          << "' has radius " << a.radius;
+      return msg.str();
+    }
+  }
+  return "";
+}
+
 class EcbsPlanner : public Planner {
  public:
   std::string name() const override { return "ecbs"; }
-  Plan solve(const Scenario& scenario, const PlannerOptions&) override {
-    return failedPlan(scenario, name(), 0.0, "not implemented yet");
+
+  Plan solve(const Scenario& scenario, const PlannerOptions& options) override {
+    const Deadline deadline(options.timeLimit);
+    if (const std::string problem = checkAgents(scenario); !problem.empty()) {
+      return failedPlan(scenario, name(), deadline.elapsed(), problem);
+    }
+    if (!(options.w >= 1.0)) {
+      return failedPlan(scenario, name(), deadline.elapsed(), "ecbs needs w >= 1");
+    }
+    HighLevel search(scenario, options.w, deadline);
+    const Outcome out = search.run();
+    const auto setCounts = [&](Plan& plan) {
+      plan.stats.set("w", options.w);
+      plan.stats.set("high_level_expansions", out.highExpansions);
+      plan.stats.set("high_level_generated", out.highGenerated);
+      plan.stats.set("low_level_searches", out.lowSearches);
+      plan.stats.set("low_level_expansions", out.lowExpansions);
+      plan.stats.set("root_conflicts", out.rootConflicts);
+      plan.stats.set("time_limit_hit", out.status == Outcome::kTimeLimit);
+    };
+    if (out.status != Outcome::kSolved) {
+      Plan plan = failedPlan(scenario, name(), deadline.elapsed(), out.message);
+      setCounts(plan);
+      return plan;
+    }
+    const double step = scenario.agents.empty() ? 1.0 : 1.0 / scenario.agents.front().speed;
+    Plan plan;
+    for (std::size_t a = 0; a < scenario.agents.size(); ++a) {
+      AgentPlan ap;
+      ap.name = scenario.agents[a].name;
+      const Path& p = *out.paths[a];
+      for (std::size_t t = 0; t < p.size(); ++t) {
+        ap.trajectory.points.push_back(
+            {static_cast<double>(t) * step, centerOf(scenario.map.cellAt(p[t]))});
+      }
+      ap.trajectory.simplify();
+      plan.schedule.push_back(std::move(ap));
+    }
+    plan.stats.set("lower_bound", out.lowerBound * step);
+    setCounts(plan);
+    fillCommonStatistics(plan, scenario, name(), true, deadline.elapsed());
+    return plan;
   }
 };
 

@@ -1,0 +1,112 @@
+#include "ecbs_grid.hpp"
+
+#include <algorithm>
+
+namespace wfsim::ecbs {
+
+GridGraph::GridGraph(const GridMap& map)
+    : cells_(map.cellCount()), width_(map.width()), next_(map.cellCount() * kActions, -1) {
+  static constexpr int kDx[4] = {1, -1, 0, 0};
+  static constexpr int kDy[4] = {0, 0, 1, -1};
+  for (int c = 0; c < cells_; ++c) {
+    const Cell cell = map.cellAt(c);
+    if (map.blocked(cell)) continue;
+    for (int k = 0; k < 4; ++k) {
+      const Cell n{cell.x + kDx[k], cell.y + kDy[k]};
+      if (map.free(n)) next_[c * kActions + k] = map.index(n);
+    }
+    next_[c * kActions + kWait] = c;
+  }
+}
+
+int GridGraph::direction(int from, int to) const {
+  for (int k = 0; k < 4; ++k) {
+    if (next(from, k) == to) return k;
+  }
+  return -1;
+}
+
+ConflictTable::ConflictTable(const GridGraph& graph)
+    : graph_(graph), cells_(graph.cells()), restFrom_(graph.cells(), INT_MAX) {}
+
+void ConflictTable::apply(const Path& p, int sign) {
+  const int T = arrival(p);
+  if (T > rows_) {
+    rows_ = std::max(T, rows_ * 3 / 2);
+    moving_.resize(static_cast<std::size_t>(rows_) * cells_, 0);
+    moves_.resize(static_cast<std::size_t>(rows_) * cells_ * 4, 0);
+  }
+  for (int t = 0; t < T; ++t) {
+    const std::size_t row = static_cast<std::size_t>(t) * cells_;
+    moving_[row + p[t]] = static_cast<std::uint16_t>(moving_[row + p[t]] + sign);
+    if (p[t + 1] != p[t]) {
+      const std::size_t e = (row + p[t]) * 4 + graph_.direction(p[t], p[t + 1]);
+      moves_[e] = static_cast<std::uint16_t>(moves_[e] + sign);
+    }
+  }
+  restFrom_[p.back()] = sign > 0 ? T : INT_MAX;
+}
+
+long long ConflictTable::conflicts(const Path& p) const {
+  const int T = arrival(p);
+  long long n = 0;
+  for (int t = 0; t < T; ++t) {
+    n += vertex(p[t], t);
+    if (p[t + 1] != p[t]) n += swaps(p[t + 1], graph_.direction(p[t], p[t + 1]), t);
+  }
+  const int goal = p.back();
+  for (int t = T; t < rows_; ++t) n += moving(goal, t);
+  return n;
+}
+
+GridConflict firstConflict(const std::vector<const Path*>& paths, const ConflictTable& table,
+                           const GridGraph& graph) {
+  GridConflict best;
+  int bestT = INT_MAX;
+  int bestAgent = -1;
+  bool bestEdge = false;
+  // Each agent is scanned only up to the best time found so far.
+  for (std::size_t a = 0; a < paths.size(); ++a) {
+    const Path& p = *paths[a];
+    const int T = arrival(p);
+    for (int t = 0; t < std::min(T, bestT); ++t) {
+      if (table.vertex(p[t], t) >= 2) {
+        bestT = t, bestAgent = static_cast<int>(a), bestEdge = false;
+        break;
+      }
+      if (p[t + 1] != p[t] && table.swaps(p[t + 1], graph.direction(p[t], p[t + 1]), t) > 0) {
+        bestT = t, bestAgent = static_cast<int>(a), bestEdge = true;
+        break;
+      }
+    }
+    const int goal = p.back();
+    for (int t = T; t < std::min(table.rows(), bestT); ++t) {
+      if (table.moving(goal, t) > 0) {
+        bestT = t, bestAgent = static_cast<int>(a), bestEdge = false;
+        break;
+      }
+    }
+  }
+  if (bestAgent < 0) return best;
+  const Path& pa = *paths[bestAgent];
+  best.found = true;
+  best.edge = bestEdge;
+  best.t = bestT;
+  best.a = bestAgent;
+  best.cell = cellAt(pa, bestT);
+  best.to = cellAt(pa, bestT + 1);
+  for (std::size_t b = 0; b < paths.size(); ++b) {
+    if (static_cast<int>(b) == bestAgent) continue;
+    const Path& pb = *paths[b];
+    const bool hit = bestEdge ? cellAt(pb, bestT) == best.to && cellAt(pb, bestT + 1) == best.cell
+                              : cellAt(pb, bestT) == best.cell;
+    if (hit) {
+      best.b = static_cast<int>(b);
+      break;
+    }
+  }
+  if (!bestEdge) best.to = -1;
+  return best;
+}
+
+}  // namespace wfsim::ecbs
