@@ -1,11 +1,95 @@
 #include "wfsim/render/renderer.hpp"
 
-#include <GL/osmesa.h>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "video_encoder.hpp"
+#include "wfsim/errors.hpp"
+#include "wfsim/render/frame_renderer.hpp"
+#include "wfsim/render/frame_state.hpp"
+#include "wfsim/render/png_io.hpp"
+#include "wfsim/render/progress.hpp"
 
 namespace wfsim::render {
+namespace {
 
-bool osmesaAvailable() {
-  return OSMesaGetCurrentContext() == nullptr || true;
+constexpr long long kMaxFrames = 1000000;
+
+double endOf(const Plan& plan, const RenderOptions& o) {
+  return o.to < 0.0 ? planEndTime(plan) : o.to;
+}
+
+}  // namespace
+
+bool isFrameFolder(const std::filesystem::path& out) {
+  const std::string s = out.string();
+  std::error_code ec;
+  return (!s.empty() && s.back() == '/') || std::filesystem::is_directory(out, ec);
+}
+
+long long frameCount(const Plan& plan, const RenderOptions& o) {
+  if (!(o.fps > 0.0) || !std::isfinite(o.fps)) throw InputError("--fps", "must be positive");
+  if (!(o.speed > 0.0) || !std::isfinite(o.speed)) throw InputError("--speed", "must be positive");
+  if (!(o.from >= 0.0) || !std::isfinite(o.from)) throw InputError("--from", "must be >= 0");
+  const double to = endOf(plan, o);
+  if (!std::isfinite(to)) throw InputError("--to", "must be finite");
+  if (to < o.from) throw InputError("--from", "is after the end time " + std::to_string(to));
+  // A small slack, so a range that is a whole number of frame steps keeps its last frame.
+  const double steps = std::floor((to - o.from) * o.fps / o.speed + 1e-9);
+  if (steps + 1 > kMaxFrames) {
+    throw InputError("--fps", "would give more than a million frames; raise --speed");
+  }
+  return static_cast<long long>(steps) + 1;
+}
+
+void renderStill(const Scenario& scenario, const Plan& plan, const sim::SimResult* contacts,
+                 double t, const RenderOptions& options, const std::filesystem::path& png) {
+  if (!std::isfinite(t)) throw InputError("--at", "must be a finite time");
+  FrameRenderer renderer(scenario, plan, contacts, options.width, options.height);
+  writePng(png, renderer.render(t), renderer.width(), renderer.height());
+}
+
+RenderSummary renderVideo(const Scenario& scenario, const Plan& plan,
+                          const sim::SimResult* contacts, const RenderOptions& options,
+                          const std::filesystem::path& out) {
+  const long long frames = frameCount(plan, options);
+  const bool folder = isFrameFolder(out);
+  if (!folder && out.extension() != ".mp4") {
+    throw InputError(out.string(), "a video is OUT.mp4 or a folder DIR/ of PNG frames");
+  }
+  // H.264 in yuv420p needs even sizes.
+  const int width = folder ? options.width : options.width & ~1;
+  const int height = folder ? options.height : options.height & ~1;
+  const auto start = std::chrono::steady_clock::now();
+  FrameRenderer renderer(scenario, plan, contacts, width, height);
+  std::unique_ptr<VideoEncoder> encoder;
+  if (folder) {
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    if (ec) throw InputError(out.string(), "cannot create the folder: " + ec.message());
+  } else {
+    encoder = std::make_unique<VideoEncoder>(out, width, height, options.fps);
+  }
+  ProgressBar bar(frames, options.progress);
+  for (long long k = 0; k < frames; ++k) {
+    const double t = options.from + static_cast<double>(k) * options.speed / options.fps;
+    const std::uint8_t* pixels = renderer.render(t);
+    if (encoder) {
+      encoder->write(pixels);
+    } else {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%06lld.png", k);
+      writePng(out / name, pixels, width, height, /*fast=*/true);
+    }
+    bar.update(k + 1);
+  }
+  if (encoder) encoder->finish();
+  bar.finish();
+  RenderSummary summary;
+  summary.frames = frames;
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
 }
 
 }  // namespace wfsim::render

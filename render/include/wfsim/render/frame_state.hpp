@@ -1,0 +1,48 @@
+#pragma once
+
+#include <vector>
+
+#include "wfsim/plan.hpp"
+#include "wfsim/scenario.hpp"
+#include "wfsim/sim/simulator.hpp"
+
+namespace wfsim::render {
+
+// A contact marker stays this long after its contact ends, fading out.
+inline constexpr double kContactHold = 1.5;
+// Even a contact of one physics step keeps the robots red this long, so a video shows it.
+inline constexpr double kMinContactShow = 0.25;
+
+struct RobotState {
+  Vec2 position = Vec2::Zero();
+  bool waiting = false;   // resting before its goal
+  bool finished = false;  // at its goal for good
+  bool inContact = false;
+};
+
+struct ContactMarker {
+  Vec2 position = Vec2::Zero();
+  double strength = 1.0;  // 1 during the contact, fading to 0 over kContactHold
+};
+
+// What one frame shows; no GL involved, so it is tested on its own.
+struct FrameState {
+  double t = 0.0;
+  std::vector<RobotState> robots;  // scenario order
+  std::vector<ContactMarker> markers;
+  int finished = 0;
+  int contactsSoFar = 0;      // contact records begun by time t
+  bool haveContacts = false;  // a simulation result was given
+};
+
+// The schedule must be in scenario order (matchScheduleToScenario); contacts may be null.
+FrameState frameStateAt(const Scenario& scenario, const Plan& plan, const sim::SimResult* contacts,
+                        double t);
+
+// True when the trajectory rests (two equal consecutive waypoints) at t before its arrival.
+bool waitingAt(const Trajectory& trajectory, double t);
+
+// The last waypoint time over the plan: where a video ends by default.
+double planEndTime(const Plan& plan);
+
+}  // namespace wfsim::render

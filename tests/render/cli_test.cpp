@@ -1,0 +1,77 @@
+// The `wfsim render` command end to end.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+
+#include "render_fixtures.hpp"
+#include "test_util.hpp"
+#include "wfsim/render/png_io.hpp"
+
+namespace wfsim {
+namespace {
+
+class RenderCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::ofstream out(dir / "s.yaml");
+    writeScenarioYaml(out, testing::smallScenario());
+    out.close();
+    writePlanFile(dir / "p.yaml", testing::smallPlan());
+  }
+  static int lines(const std::string& s) {
+    return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+  }
+  // Like testing::runWfsim, with PATH replaced for the child.
+  testing::CliResult runWithPath(const std::string& path, const std::string& args) const {
+    const std::string cmd = "cd '" + dir.path().string() + "' && PATH='" + path + "' " +
+                            std::string(WFSIM_BINARY) + " " + args + " 2>&1";
+    testing::CliResult r;
+    FILE* pipe = ::popen(cmd.c_str(), "r");
+    if (!pipe) return r;
+    char buf[4096];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
+    const int status = ::pclose(pipe);
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+  }
+  testing::TempDir dir;
+};
+
+TEST_F(RenderCli, StillAtT) {
+  const auto r = testing::runWfsim("render s.yaml p.yaml --at 2.5 --size 320x200 -o still.png",
+                                   dir.path().string());
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const render::Image img = render::readPng(dir / "still.png");
+  EXPECT_EQ(img.width, 320);
+  EXPECT_EQ(img.height, 200);
+}
+
+TEST_F(RenderCli, MissingFfmpegIsOneLineAndExitFive) {
+  // A PATH without ffmpeg; the binary is called by its full path.
+  const auto r =
+      runWithPath("/nonexistent", "render s.yaml p.yaml --size 64x64 --fps 2 -o out.mp4");
+  EXPECT_EQ(r.exitCode, 5) << r.out;
+  EXPECT_NE(r.out.find("ffmpeg"), std::string::npos) << r.out;
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.mp4"));
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path())) ++files;
+  EXPECT_EQ(files, 2);  // s.yaml and p.yaml only: no temporary left
+}
+
+TEST_F(RenderCli, BadOptionsAreOneLineAndExitTwo) {
+  for (const std::string args :
+       {"--at 1 --size 320by200 -o a.png", "--at 1 -o a.mp4", "-o a.png", "--fps 0 -o a/",
+        "--size 4x4 --at 1 -o a.png", "--from 9 -o a/", "-o a.gif"}) {
+    const auto r = testing::runWfsim("render s.yaml p.yaml " + args, dir.path().string());
+    EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.out;
+    EXPECT_EQ(lines(r.out), 1) << args << "\n" << r.out;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "a.png"));
+}
+
+}  // namespace
+}  // namespace wfsim

@@ -1,0 +1,144 @@
+// Pixel tests on rendered stills of a small hand-made execution.
+
+#include <gtest/gtest.h>
+
+#include "pixel_util.hpp"
+#include "render_fixtures.hpp"
+#include "wfsim/errors.hpp"
+#include "wfsim/render/frame_renderer.hpp"
+#include "wfsim/render/style.hpp"
+
+namespace wfsim::render {
+namespace {
+
+class Still : public ::testing::Test {
+ protected:
+  Scenario scenario = testing::smallScenario();
+  Plan plan = testing::smallPlan();
+};
+
+TEST_F(Still, CellsHaveTheirColours) {
+  FrameRenderer r(scenario, plan, nullptr, 400, 300);
+  const Image img = r.renderImage(1.0);
+  const ViewTransform& v = r.view();
+  EXPECT_GT(v.scale, 20.0);
+  EXPECT_PRED3(near, pixelAt(img, v, Vec2(4, 2)), kBlockedColor, 0);
+  EXPECT_PRED3(near, pixelAt(img, v, Vec2(6, 1)), kFreeColor, 0);
+  EXPECT_PRED3(near, pixelAt(img, v, Vec2(8, 4.35)), kGoalColor,
+               0);                                                 // robot 0's goal, off its path
+  EXPECT_PRED3(near, img.at(1, img.height - 2), kCanvasColor, 0);  // the margin
+  // Rows are not flipped: the wall spans rows 1..3, row 4 below it is free.
+  EXPECT_PRED3(near, pixelAt(img, v, Vec2(4, 1)), kBlockedColor, 0);
+  EXPECT_PRED3(near, pixelAt(img, v, Vec2(4, 4.35)), kFreeColor, 0);
+  // Once robot 1 has left, its start cell shows dark blue (off the path line through it).
+  const Image later = r.renderImage(5.0);
+  EXPECT_PRED3(near, pixelAt(later, v, Vec2(1, 1.35)), kStartColor, 0);
+}
+
+TEST_F(Still, TheViewFitsTheMapWithAMargin) {
+  FrameRenderer r(scenario, plan, nullptr, 400, 300);
+  const ViewTransform& v = r.view();
+  const Vec2 topLeft = v.toPixel(Vec2(-0.5, -0.5));
+  const Vec2 bottomRight = v.toPixel(Vec2(9.5, 5.5));
+  EXPECT_GE(topLeft.x(), 5.0);
+  EXPECT_GE(topLeft.y(), 20.0);  // below the status line
+  EXPECT_LE(bottomRight.x(), 395.0);
+  EXPECT_LE(bottomRight.y(), 295.0);
+  // Fitted: the map fills the width or the height up to the margins.
+  EXPECT_TRUE(bottomRight.x() - topLeft.x() > 370.0 || bottomRight.y() - topLeft.y() > 250.0);
+}
+
+TEST_F(Still, RobotsAreDiscsOfTheirColourAndTrueRadius) {
+  FrameRenderer r(scenario, plan, nullptr, 400, 300);
+  const Image img = r.renderImage(1.0);
+  const ViewTransform& v = r.view();
+  const Vec2 centre(2, 4);  // robot 0 at t = 1
+  EXPECT_PRED3(near, pixelAt(img, v, centre), robotColor(0), 0);
+  EXPECT_FALSE(near(robotColor(0), robotColor(1), 20));
+  const double radius = scenario.agents[0].radius;
+  // Inside the rim, the robot's colour; a pixel beyond the radius, not.
+  EXPECT_PRED3(near, pixelAt(img, v, centre + Vec2(0, 0.75 * radius)), robotColor(0), 0);
+  EXPECT_FALSE(near(pixelAt(img, v, centre + Vec2(0, radius + 3.0 / v.scale)), robotColor(0), 30));
+  // Anti-aliased: along the rim some pixel is a blend, neither rim colour nor background.
+  bool blended = false;
+  const Vec2 c = v.toPixel(centre);
+  for (int dy = 0; dy <= static_cast<int>(radius * v.scale) + 2; ++dy) {
+    const Rgba p = img.at(static_cast<int>(c.x()), static_cast<int>(c.y()) + dy);
+    blended = blended || (!near(p, kOutlineColor, 8) && !near(p, kFreeColor, 8) &&
+                          !near(p, robotColor(0), 8) && !near(p, kGridColor, 8));
+  }
+  EXPECT_TRUE(blended);
+}
+
+TEST_F(Still, WaitingRobotIsRingedAndLabelsAndStatusAreDrawn) {
+  FrameRenderer r(scenario, plan, nullptr, 400, 300);
+  const Image img = r.renderImage(1.0);
+  const ViewTransform& v = r.view();
+  const double radius = scenario.agents[1].radius * v.scale;
+  // Robot 1 waits at (1, 1): an orange ring just outside its rim (to the left, clear of the
+  // label).
+  const double ringMid = radius + 0.5 + 0.5 * std::max(1.5, 0.1 * v.scale);
+  const Vec2 c = v.toPixel(Vec2(1, 1));
+  EXPECT_PRED3(near, img.at(static_cast<int>(c.x() - ringMid), static_cast<int>(c.y())), kWaitColor,
+               2);
+  // Robot 0 moves: no ring.
+  const Vec2 c0 = v.toPixel(Vec2(2, 4));
+  EXPECT_FALSE(
+      near(img.at(static_cast<int>(c0.x() - ringMid), static_cast<int>(c0.y())), kWaitColor, 40));
+  // Its label "0" sits up and to the right of the disc.
+  int labelPixels = 0;
+  for (int y = static_cast<int>(c0.y() - radius - 12); y < c0.y(); ++y) {
+    for (int x = static_cast<int>(c0.x()); x < c0.x() + radius + 12; ++x) {
+      labelPixels += near(img.at(x, y), kTextColor, 0);
+    }
+  }
+  EXPECT_GE(labelPixels, 8);
+  // The status line in the top band.
+  int statusPixels = 0;
+  for (int y = 0; y < 18; ++y) {
+    for (int x = 0; x < img.width; ++x) statusPixels += near(img.at(x, y), kTextColor, 0);
+  }
+  EXPECT_GE(statusPixels, 100);
+}
+
+TEST_F(Still, AContactTurnsTheRobotRedAndMarksThePoint) {
+  sim::SimResult contacts;
+  sim::ContactRecord c;
+  c.start = 2.0;
+  c.end = 3.0;
+  c.a = 0;
+  c.b = -1;
+  c.wallCell = {4, 3};
+  c.position = Vec2(6.0, 2.0);  // a free cell, so the marker is easy to see
+  contacts.contacts.push_back(c);
+  FrameRenderer r(scenario, plan, &contacts, 400, 300);
+  const ViewTransform& v = r.view();
+  const Image before = r.renderImage(1.5);
+  EXPECT_PRED3(near, pixelAt(before, v, Vec2(2.5, 4)), robotColor(0), 0);
+  EXPECT_PRED3(near, pixelAt(before, v, Vec2(6.0, 2.0) + Vec2(0.28, 0)), kFreeColor, 0);
+  const Image during = r.renderImage(2.5);
+  EXPECT_PRED3(near, pixelAt(during, v, Vec2(3.5, 4)), kContactColor, 0);
+  // The marker: a red ring of radius 0.28 cells around the contact point (its inside edge).
+  const Vec2 ring = v.toPixel(Vec2(6.0, 2.0)) + Vec2(0.28 * v.scale - 1.5, 0);
+  EXPECT_PRED3(near, during.at(static_cast<int>(ring.x()), static_cast<int>(ring.y())),
+               kContactColor, 40);
+  // After the contact the robot has its colour back while the marker fades.
+  const Image after = r.renderImage(3.5);
+  EXPECT_PRED3(near, pixelAt(after, v, Vec2(4.5, 4)), robotColor(0), 0);
+  const Rgba faded = after.at(static_cast<int>(ring.x()), static_cast<int>(ring.y()));
+  EXPECT_FALSE(near(faded, kFreeColor, 3));
+  EXPECT_FALSE(near(faded, kContactColor, 3));
+}
+
+TEST_F(Still, BadInputIsRefused) {
+  EXPECT_THROW(FrameRenderer(scenario, plan, nullptr, 8, 8), InputError);
+  Plan shorter = plan;
+  shorter.schedule.pop_back();
+  EXPECT_THROW(FrameRenderer(scenario, shorter, nullptr, 200, 200), InputError);
+  sim::SimResult bad;
+  bad.contacts.push_back({0.0, 1.0, 0, 7, {}, Vec2::Zero(), 0.1});
+  EXPECT_THROW(FrameRenderer(scenario, plan, &bad, 200, 200), InputError);
+}
+
+}  // namespace
+}  // namespace wfsim::render
