@@ -9,7 +9,6 @@
 #include "ecbs_grid.hpp"
 #include "ecbs_low_level.hpp"
 #include "planners.hpp"
-#include "wfsim/lower_bounds.hpp"
 
 namespace wfsim {
 
@@ -63,11 +62,15 @@ class HighLevel {
         table_(graph_),
         low_(graph_) {
     const std::size_t n = scenario.agents.size();
+    int longest = 0;
     for (const Agent& a : scenario.agents) {
       start_.push_back(scenario.map.index(a.start));
       goal_.push_back(scenario.map.index(a.goal));
-      h_.push_back(bfsDistances(scenario.map, a.goal));
+      h_.push_back(graph_.distancesTo(goal_.back()));
+      longest = std::max(longest, h_.back()[start_.back()]);
     }
+    // Paths rarely take more than twice the longest shortest path.
+    table_.reserveRows(2 * longest + 16);
     rootPath_.assign(n, -1);
     rootLb_.assign(n, 0);
     curPath_.assign(n, -1);

@@ -26,16 +26,39 @@ int GridGraph::direction(int from, int to) const {
   return -1;
 }
 
+std::vector<int> GridGraph::distancesTo(int goal) const {
+  std::vector<int> dist(cells_, -1);
+  if (next(goal, kWait) < 0) return dist;
+  std::vector<int> queue;
+  queue.reserve(cells_);
+  dist[goal] = 0;
+  queue.push_back(goal);
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const int c = queue[head];
+    for (int k = 0; k < 4; ++k) {
+      const int n = next(c, k);
+      if (n < 0 || dist[n] >= 0) continue;
+      dist[n] = dist[c] + 1;
+      queue.push_back(n);
+    }
+  }
+  return dist;
+}
+
 ConflictTable::ConflictTable(const GridGraph& graph)
     : graph_(graph), cells_(graph.cells()), restFrom_(graph.cells(), INT_MAX) {}
 
+void ConflictTable::reserveRows(int rows) {
+  if (rows <= rows_) return;
+  rows_ = rows;
+  // Time-major layout: new rows go at the end and the old ones stay put.
+  moving_.resize(static_cast<std::size_t>(rows_) * cells_, 0);
+  moves_.resize(static_cast<std::size_t>(rows_) * cells_ * 4, 0);
+}
+
 void ConflictTable::apply(const Path& p, int sign) {
   const int T = arrival(p);
-  if (T > rows_) {
-    rows_ = std::max(T, rows_ * 3 / 2);
-    moving_.resize(static_cast<std::size_t>(rows_) * cells_, 0);
-    moves_.resize(static_cast<std::size_t>(rows_) * cells_ * 4, 0);
-  }
+  if (T > rows_) reserveRows(std::max(T, rows_ * 2));
   for (int t = 0; t < T; ++t) {
     const std::size_t row = static_cast<std::size_t>(t) * cells_;
     moving_[row + p[t]] = static_cast<std::uint16_t>(moving_[row + p[t]] + sign);

@@ -35,6 +35,9 @@ class GridGraph {
   int next(int cell, int k) const { return next_[cell * kActions + k]; }
   // The move direction from `from` to the adjacent `to`; -1 when they are not 4-neighbours.
   int direction(int from, int to) const;
+  // Breadth-first distances to `goal` over free cells, -1 where unreachable: the low level's
+  // heuristic. Moves are symmetric, so distances from the goal are distances to it.
+  std::vector<int> distancesTo(int goal) const;
 
  private:
   int cells_;
@@ -62,6 +65,8 @@ class ConflictTable {
   // Removes a path added before; paths sharing a goal must be removed before the next is added.
   void remove(const Path& p) { apply(p, -1); }
 
+  // Makes room for paths arriving up to `rows` steps, so that adding them never reallocates.
+  void reserveRows(int rows);
   int rows() const { return rows_; }
   // Paths still moving through `cell` at t (their arrival excluded).
   int moving(int cell, int t) const {

@@ -28,6 +28,7 @@ struct Key {
 // items finds it. Items that became eligible only because the minimum rose must be found too.
 TEST(FocalLists, AgreesWithAScanOverOpenItems) {
   Rng rng(31);
+  int lateJoiners = 0;  // pops of items that joined FOCAL only because the minimum rose
   for (int trial = 0; trial < 200; ++trial) {
     const double w = 1.0 + 0.25 * static_cast<double>(rng.below(8));
     ecbs::FocalLists<Key> lists;
@@ -38,7 +39,7 @@ TEST(FocalLists, AgreesWithAScanOverOpenItems) {
     };
     std::vector<Item> items;
     int floorLb = 1 + static_cast<int>(rng.below(5));
-    int pops = 0, lateJoiners = 0;
+    int pops = 0;
     for (int step = 0; step < 150; ++step) {
       const int choice = static_cast<int>(rng.below(10));
       const int open = static_cast<int>(
@@ -91,8 +92,8 @@ TEST(FocalLists, AgreesWithAScanOverOpenItems) {
       }
     }
     EXPECT_GT(pops, 0);
-    (void)lateJoiners;
   }
+  EXPECT_GT(lateJoiners, 100);
 }
 
 // The earliest arrival under constraints by breadth-first search over (cell, time): the oracle for
