@@ -73,6 +73,7 @@ Row runOne(const RunKey& key, const LoadedMap& map, const RunSettings& settings)
   } catch (const std::exception& e) {
     row.wallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     row.runtime = row.wallTime;
+    row.timeLimitHit = row.wallTime > settings.timeLimit;
     row.message = e.what();
     return row;
   }
@@ -85,10 +86,10 @@ Row runOne(const RunKey& key, const LoadedMap& map, const RunSettings& settings)
     if (const std::string* text = std::get_if<std::string>(m)) row.message = *text;
   }
   // Success means within the limit, whatever the planner's own clock said.
-  if (row.solved && row.wallTime > settings.timeLimit) {
+  if (row.wallTime > settings.timeLimit) {
+    if (row.solved) row.message = join(row.message, "finished after the time limit");
     row.solved = false;
     row.timeLimitHit = true;
-    row.message = join(row.message, "finished after the time limit");
   }
   if (!row.solved) return row;
 

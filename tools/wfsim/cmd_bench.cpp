@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -74,14 +75,12 @@ std::map<std::string, bench::LoadedMap> loadMaps(const std::vector<std::string>&
   return maps;
 }
 
-bench::Sweep parseSweep(const BenchOptions& opt,
-                        const std::map<std::string, bench::LoadedMap>& maps) {
+bench::Sweep parseSweep(const BenchOptions& opt) {
   bench::Sweep sweep;
   for (const std::string& item : bench::parseNameList(opt.maps, "--maps")) {
     const bool isPath = item.find('/') != std::string::npos || fs::path(item).extension() == ".map";
     sweep.maps.push_back(isPath ? fs::path(item).stem().string() : item);
   }
-  (void)maps;
   sweep.layout = opt.layout;
   for (std::uint64_t n : bench::parseNumberList(opt.agents, "--agents")) {
     if (n < 1 || n > 1'000'000) {
@@ -112,7 +111,7 @@ void probeInstances(const bench::Sweep& sweep,
       try {
         (void)generateWellFormed(m.map, m.file, agents, sweep.seeds.front(), layout);
       } catch (const InputError& e) {
-        throw InputError("--agents", name + ": " + e.what());
+        throw InputError("", std::string(e.what()) + " (map " + name + ")");
       }
     }
   }
@@ -120,9 +119,13 @@ void probeInstances(const bench::Sweep& sweep,
 
 int runBench(const BenchOptions& opt) {
   if (opt.output.empty() && !opt.list) throw InputError("bench", "-o RESULTS.csv is required");
+  if (!(opt.timeLimit > 0.0) || !std::isfinite(opt.timeLimit)) {
+    throw InputError("--time-limit", "must be a positive number of seconds");
+  }
+  if (opt.jobs < 1 || opt.jobs > 1024) throw InputError("--jobs", "must be between 1 and 1024");
   const bench::Shard shard = bench::parseShard(opt.shard);
   const auto maps = loadMaps(bench::parseNameList(opt.maps, "--maps"), opt.mapDir);
-  const bench::Sweep sweep = parseSweep(opt, maps);
+  const bench::Sweep sweep = parseSweep(opt);
   probeInstances(sweep, maps);
   const std::vector<bench::RunKey> mine = bench::shardOf(bench::runList(sweep), shard);
 
@@ -177,12 +180,8 @@ void addBenchCommand(CLI::App& app, Registry& registry) {
   sub->add_option("--seeds", opt->seeds, "Instance seeds: list and ranges, e.g. 1-100 or 1,5,9-12")
       ->capture_default_str();
   sub->add_option("--algos", opt->algos, "Algorithms")->capture_default_str();
-  sub->add_option("--time-limit", opt->timeLimit, "Seconds per run")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  sub->add_option("--jobs", opt->jobs, "Runs in parallel, one per thread")
-      ->check(CLI::Range(1, 1024))
-      ->capture_default_str();
+  sub->add_option("--time-limit", opt->timeLimit, "Seconds per run")->capture_default_str();
+  sub->add_option("--jobs", opt->jobs, "Runs in parallel, one per thread")->capture_default_str();
   sub->add_flag("--simulate", opt->simulate, "Execute each solved plan in Box2D, count contacts");
   sub->add_option("--shard", opt->shard,
                   "K/N: run every N-th run of the full list from the K-th (K from 1)")

@@ -1,0 +1,105 @@
+#pragma once
+
+// Reading the results CSV back in the bench tests.
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "test_util.hpp"
+
+namespace wfsim::testing {
+
+using CsvRow = std::map<std::string, std::string>;
+
+// Splits one line with RFC 4180 quoting.
+inline std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      fields.back() += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<CsvRow> rows;
+  int malformed = 0;  // lines whose field count differs from the header's
+};
+
+inline Csv readCsv(const std::filesystem::path& path) {
+  Csv csv;
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line)) return csv;
+  csv.header = splitCsv(line);
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = splitCsv(line);
+    if (f.size() != csv.header.size()) {
+      ++csv.malformed;
+      continue;
+    }
+    CsvRow row;
+    for (std::size_t i = 0; i < f.size(); ++i) row[csv.header[i]] = f[i];
+    csv.rows.push_back(std::move(row));
+  }
+  return csv;
+}
+
+inline std::string runKey(const CsvRow& r) {
+  return r.at("map") + "," + r.at("layout") + "," + r.at("agents") + "," + r.at("seed") + "," +
+         r.at("algorithm");
+}
+
+// The row without the columns that depend on the machine's speed.
+inline std::string deterministicPart(const CsvRow& r) {
+  std::string text;
+  for (const auto& [column, value] : r) {
+    if (column == "runtime" || column == "wall_time") continue;
+    text += column + "=" + value + ";";
+  }
+  return text;
+}
+
+// Every algorithm that solves one small warehouse instance; the others are still stubs.
+inline std::vector<std::string> workingAlgorithms(const TempDir& dir,
+                                                  std::vector<std::string>* stubs = nullptr) {
+  const auto probe = dir / "probe.csv";
+  const auto r = runWfsim(
+      "bench --maps warehouse-70x46 --agents 20 --seeds 1 --algos "
+      "c-repair,aa-repair,c-sipp,aa-sipp,ecbs,naive -o " +
+      probe.string());
+  std::vector<std::string> working;
+  if (r.exitCode != 0) return working;
+  for (const CsvRow& row : readCsv(probe).rows) {
+    if (row.at("solved") == "true") {
+      working.push_back(row.at("algorithm"));
+    } else if (stubs) {
+      stubs->push_back(row.at("algorithm") + " (" + row.at("message") + ")");
+    }
+  }
+  std::filesystem::remove(probe);
+  return working;
+}
+
+inline std::string joined(const std::vector<std::string>& items, const std::string& sep = ",") {
+  std::string text;
+  for (const std::string& s : items) text += (text.empty() ? "" : sep) + s;
+  return text;
+}
+
+}  // namespace wfsim::testing

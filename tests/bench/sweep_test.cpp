@@ -1,0 +1,137 @@
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "bench_util.hpp"
+
+namespace wfsim {
+namespace {
+
+using testing::runWfsim;
+
+// The CI check of the issue: a small sweep (both maps, 50 agents, 2 seeds) of every algorithm
+// that works already; every row is solved and its plan valid.
+TEST(BenchSweep, SmallSweepOfTheWorkingAlgorithmsIsSolvedAndValid) {
+  testing::TempDir dir;
+  std::vector<std::string> stubs;
+  const std::vector<std::string> working = testing::workingAlgorithms(dir, &stubs);
+  std::cout << "[ bench    ] working: " << testing::joined(working, ", ")
+            << (stubs.empty() ? "" : "; not solving yet: " + testing::joined(stubs, ", ")) << "\n";
+  if (working.empty()) GTEST_SKIP() << "no planner solves an instance yet";
+
+  const std::string out = (dir / "ci.csv").string();
+  const auto r = runWfsim(
+      "bench --maps empty-64-64,warehouse-70x46 --agents 50 --seeds 1-2 --jobs 2 --algos " +
+      testing::joined(working) + " -o " + out);
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const testing::Csv csv = testing::readCsv(out);
+  EXPECT_EQ(csv.malformed, 0);
+  ASSERT_EQ(csv.rows.size(), 2u * 2u * working.size());
+  for (const auto& row : csv.rows) {
+    const std::string key = testing::runKey(row);
+    EXPECT_EQ(row.at("solved"), "true") << key << ": " << row.at("message");
+    EXPECT_EQ(row.at("verdict"), "valid") << key << ": " << row.at("message");
+    EXPECT_EQ(row.at("conflicts"), "0") << key;
+    EXPECT_EQ(row.at("errors"), "0") << key;
+    EXPECT_EQ(row.at("time_limit_hit"), "false") << key;
+    // Any-angle plans may beat the 4-connected bounds, so only check the ratios' arithmetic.
+    const double flowtime = std::stod(row.at("flowtime"));
+    const double lb = std::stod(row.at("lb_flowtime"));
+    EXPECT_GT(lb, 0.0) << key;
+    EXPECT_NEAR(std::stod(row.at("flowtime_ratio")), flowtime / lb, 1e-9) << key;
+    EXPECT_NEAR(std::stod(row.at("makespan_ratio")),
+                std::stod(row.at("makespan")) / std::stod(row.at("lb_makespan")), 1e-9)
+        << key;
+    EXPECT_EQ(row.at("agents"), "50");
+    // Without --simulate there are no contact figures.
+    EXPECT_EQ(row.at("robot_contacts"), "") << key;
+  }
+}
+
+// Runs that fail (a stub planner, or here a time limit no planner can meet) are unsolved rows
+// with their message, and the sweep goes on to the other runs.
+TEST(BenchSweep, UnsolvedRunsAreRowsWithTheirMessage) {
+  testing::TempDir dir;
+  const std::string out = (dir / "all.csv").string();
+  const auto r = runWfsim(
+      "bench --maps warehouse-70x46 --agents 20 --seeds 1,2 --algos c-repair,naive "
+      "--time-limit 0.000000001 -o " +
+      out);
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("4 runs (0 skipped), 0 solved"), std::string::npos) << r.out;
+  const testing::Csv csv = testing::readCsv(out);
+  ASSERT_EQ(csv.rows.size(), 4u);
+  for (const auto& row : csv.rows) {
+    const std::string key = testing::runKey(row);
+    EXPECT_EQ(row.at("solved"), "false") << key;
+    EXPECT_EQ(row.at("time_limit_hit"), "true") << key;
+    EXPECT_FALSE(row.at("message").empty()) << key;
+    EXPECT_EQ(row.at("verdict"), "") << key;
+    EXPECT_EQ(row.at("flowtime"), "") << key;
+    EXPECT_EQ(row.at("flowtime_ratio"), "") << key;
+    // The lower bounds belong to the instance, not to the planner.
+    EXPECT_GT(std::stod(row.at("lb_flowtime")), 0.0) << key;
+  }
+  EXPECT_EQ(csv.rows[0].at("lb_flowtime"), csv.rows[1].at("lb_flowtime"));
+  EXPECT_NE(csv.rows[0].at("lb_flowtime"), csv.rows[2].at("lb_flowtime"));
+}
+
+// A row is reproducible alone: `wfsim generate` with the row's seed and `wfsim plan` give the
+// same flowtime as the sweep.
+TEST(BenchSweep, RowIsReproducibleWithGenerateAndPlan) {
+  testing::TempDir dir;
+  const std::vector<std::string> working = testing::workingAlgorithms(dir);
+  if (working.empty()) GTEST_SKIP() << "no planner solves an instance yet";
+  const std::string algo = working.front();
+  const std::string out = (dir / "one.csv").string();
+  ASSERT_EQ(
+      runWfsim("bench --maps warehouse-70x46 --agents 15 --seeds 7 --algos " + algo + " -o " + out)
+          .exitCode,
+      0);
+  const testing::Csv csv = testing::readCsv(out);
+  ASSERT_EQ(csv.rows.size(), 1u);
+  const std::string scenario = (dir / "s.yaml").string();
+  ASSERT_EQ(runWfsim("generate --map " + (testing::scenarioDir() / "warehouse-70x46.map").string() +
+                     " --agents 15 --seed 7 -o " + scenario)
+                .exitCode,
+            0);
+  const std::string plan = (dir / "p.yaml").string();
+  ASSERT_EQ(runWfsim("plan " + scenario + " --algo " + algo + " -o " + plan).exitCode, 0);
+  const auto v = runWfsim("validate -q " + scenario + " " + plan);
+  EXPECT_EQ(v.exitCode, 0) << v.out;
+  // validate prints the flowtime with the stream's default 6 significant digits.
+  std::ostringstream expected;
+  expected << "flowtime " << std::stod(csv.rows[0].at("flowtime")) << ",";
+  EXPECT_NE(v.out.find(expected.str()), std::string::npos)
+      << algo << ": bench " << csv.rows[0].at("flowtime") << " vs " << v.out;
+}
+
+// With --simulate every solved row carries Box2D contact counts, and a valid plan has none.
+TEST(BenchSweep, SimulateFillsTheContactColumns) {
+  testing::TempDir dir;
+  std::vector<std::string> working = testing::workingAlgorithms(dir);
+  // The naive plan is long to execute; the others suffice here.
+  std::erase(working, "naive");
+  if (working.empty()) GTEST_SKIP() << "no planner solves an instance yet";
+  const std::string out = (dir / "sim.csv").string();
+  const auto r = runWfsim("bench --simulate --maps empty-64-64 --agents 10 --seeds 1 --algos " +
+                          testing::joined(working) + " -o " + out);
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const testing::Csv csv = testing::readCsv(out);
+  ASSERT_EQ(csv.rows.size(), working.size());
+  for (const auto& row : csv.rows) {
+    const std::string key = testing::runKey(row);
+    ASSERT_EQ(row.at("solved"), "true") << key;
+    if (row.at("message").find("simulate:") != std::string::npos) {
+      std::cout << "[ bench    ] simulator not available: " << row.at("message") << "\n";
+      EXPECT_EQ(row.at("robot_contacts"), "") << key;
+      continue;
+    }
+    EXPECT_EQ(row.at("robot_contacts"), "0") << key << ": " << row.at("message");
+    EXPECT_EQ(row.at("wall_contacts"), "0") << key << ": " << row.at("message");
+  }
+  EXPECT_NE(r.out.find("0 with contacts"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace wfsim
