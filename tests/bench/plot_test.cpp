@@ -1,0 +1,107 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "bench_util.hpp"
+
+namespace wfsim {
+namespace {
+
+// Runs tools/plot with Debian's Python; standard output and error together.
+testing::CliResult runPlot(const std::string& args) {
+  const std::string cmd = "/usr/bin/python3 '" +
+                          (testing::sourceDir() / "tools" / "plot").string() + "' " + args +
+                          " 2>&1";
+  testing::CliResult r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
+  const int status = ::pclose(pipe);
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+bool havePython() {
+  return std::filesystem::exists("/usr/bin/python3");
+}
+
+const char* kHeader =
+    "map,layout,agents,seed,algorithm,solved,runtime,flowtime,makespan,lb_flowtime,lb_makespan,"
+    "flowtime_ratio,makespan_ratio,verdict,conflicts,errors,robot_contacts,wall_contacts,"
+    "wall_time,time_limit_hit,message\n";
+
+std::string row(int seed, bool solved, double runtime, double fr, double mr) {
+  const std::string s = std::to_string(seed);
+  if (!solved) {
+    return "m,random,10," + s + ",c-repair,false," + std::to_string(runtime) + ",,,100,10,,,,,,,," +
+           std::to_string(runtime) + ",true,\"time limit, hit\"\n";
+  }
+  return "m,random,10," + s + ",c-repair,true," + std::to_string(runtime) + ",1,1,100,10," +
+         std::to_string(fr) + "," + std::to_string(mr) + ",valid,0,0,0,0,0.1,false,\n";
+}
+
+// The table's figures are medians over the solved runs and the share of runs solved; a run listed
+// twice counts once, and a torn last line is ignored.
+TEST(Plot, TableHoldsMediansAndSuccessRate) {
+  if (!havePython()) GTEST_SKIP() << "no /usr/bin/python3";
+  testing::TempDir dir;
+  testing::writeText(dir / "r.csv", std::string(kHeader) + row(1, true, 0.001, 1.1, 2.0) +
+                                        row(2, true, 0.009, 1.3, 3.0) +
+                                        row(3, true, 0.002, 1.2, 2.5) + row(4, false, 30, 0, 0) +
+                                        row(3, true, 0.5, 9.0, 9.0) + "m,random,10,5,c-re");
+  const auto r = runPlot((dir / "r.csv").string() + " --table");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("| m | 10 | C-Repair | 4 | 75 | 2.00 | 1.200 | 2.500 | 0 | 0 |"),
+            std::string::npos)
+      << r.out;
+}
+
+// The figure of a real sweep's CSV is a PNG; shards are read as one.
+TEST(Plot, DrawsTheFigureOfABenchCsv) {
+  if (!havePython()) GTEST_SKIP() << "no /usr/bin/python3";
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "python3-matplotlib is not installed";
+  }
+  testing::TempDir dir;
+  const std::string sweep =
+      "bench --maps empty-64-64,warehouse-70x46 --agents 8,16 --seeds 1,2 "
+      "--algos naive,c-repair";
+  for (int k = 1; k <= 2; ++k) {
+    const auto r = testing::runWfsim(sweep + " --shard " + std::to_string(k) + "/2 -o " +
+                                     (dir / ("s" + std::to_string(k) + ".csv")).string());
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+  }
+  const std::string png = (dir / "figure.png").string();
+  const auto r =
+      runPlot((dir / "s1.csv").string() + " " + (dir / "s2.csv").string() + " --table -o " + png);
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  // Two maps, two agent counts, two algorithms: eight table rows of two runs each.
+  std::size_t rows = 0;
+  for (std::size_t at = r.out.find("| 2 | 100 |"); at != std::string::npos;
+       at = r.out.find("| 2 | 100 |", at + 1))
+    ++rows;
+  EXPECT_EQ(rows, 8u) << r.out;
+  const std::string bytes = testing::readText(png);
+  ASSERT_GT(bytes.size(), 8u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+}
+
+TEST(Plot, BadInputGivesOneLineAndExitTwo) {
+  if (!havePython()) GTEST_SKIP() << "no /usr/bin/python3";
+  testing::TempDir dir;
+  testing::writeText(dir / "other.csv", "a,b\n1,2\n");
+  for (const std::string& args :
+       {(dir / "missing.csv").string() + " --table", (dir / "other.csv").string() + " --table",
+        (dir / "other.csv").string(), (dir / "other.csv").string() + " -o fig.jpg",
+        std::string("--no-such-flag x.csv")}) {
+    const auto r = runPlot(args);
+    EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << "\n" << r.out;
+  }
+}
+
+}  // namespace
+}  // namespace wfsim
