@@ -96,7 +96,7 @@ SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions&
   world.step(0.0);
   for (int i = 0; i < n; ++i) cur[i] = world.position(i);
   for (long long k = 0;; ++k) {
-    const double t = static_cast<double>(k) * dt;
+    const double t = static_cast<double>(k) / options.hz;
     world.samplePairs(samples);
     for (const PairSample& s : samples) {
       const std::uint64_t key = pairKey(s.a, s.b, s.box);
@@ -114,7 +114,7 @@ SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions&
     log.endSample();
     if (k == steps) break;
 
-    const double next = static_cast<double>(k + 1) * dt;
+    const double next = static_cast<double>(k + 1) / options.hz;
     for (int i = 0; i < n; ++i) {
       // Dead-beat: the velocity that lands the body on its reference at the end of the step.
       Vec2 v = (refs[i].at(next) - cur[i]) / dt;
@@ -135,7 +135,7 @@ SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions&
   for (const ContactRecord& c : result.contacts)
     ++(c.b >= 0 ? result.robotContacts : result.wallContacts);
   result.steps = steps;
-  result.simulatedTime = static_cast<double>(steps) * dt;
+  result.simulatedTime = static_cast<double>(steps) / options.hz;
   result.wallTime = std::max(
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count(), 1e-9);
   result.realTimeFactor = result.simulatedTime / result.wallTime;
