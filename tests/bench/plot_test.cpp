@@ -31,7 +31,7 @@ bool havePython() {
 const char* kHeader =
     "map,layout,agents,seed,algorithm,solved,runtime,flowtime,makespan,lb_flowtime,lb_makespan,"
     "flowtime_ratio,makespan_ratio,verdict,conflicts,errors,robot_contacts,wall_contacts,"
-    "wall_time,time_limit_hit,message\n";
+    "sim_time,wall_time,time_limit_hit,message\n";
 
 std::string row(int seed, bool solved, double runtime, double fr, double mr) {
   const std::string s = std::to_string(seed);
@@ -40,7 +40,7 @@ std::string row(int seed, bool solved, double runtime, double fr, double mr) {
            std::to_string(runtime) + ",true,\"time limit, hit\"\n";
   }
   return "m,random,10," + s + ",c-repair,true," + std::to_string(runtime) + ",1,1,100,10," +
-         std::to_string(fr) + "," + std::to_string(mr) + ",valid,0,0,0,0,0.1,false,\n";
+         std::to_string(fr) + "," + std::to_string(mr) + ",valid,0,0,0,0,0.5,0.1,false,\n";
 }
 
 // The table's figures are medians over the solved runs and the share of runs solved; a run listed

@@ -37,12 +37,28 @@ std::string optionalCount(const std::optional<long long>& v) {
 }  // namespace
 
 const std::vector<std::string>& columns() {
-  static const std::vector<std::string> kColumns = {
-      "map",         "layout",         "agents",         "seed",      "algorithm",
-      "solved",      "runtime",        "flowtime",       "makespan",  "lb_flowtime",
-      "lb_makespan", "flowtime_ratio", "makespan_ratio", "verdict",   "conflicts",
-      "errors",      "robot_contacts", "wall_contacts",  "wall_time", "time_limit_hit",
-      "message"};
+  static const std::vector<std::string> kColumns = {"map",
+                                                    "layout",
+                                                    "agents",
+                                                    "seed",
+                                                    "algorithm",
+                                                    "solved",
+                                                    "runtime",
+                                                    "flowtime",
+                                                    "makespan",
+                                                    "lb_flowtime",
+                                                    "lb_makespan",
+                                                    "flowtime_ratio",
+                                                    "makespan_ratio",
+                                                    "verdict",
+                                                    "conflicts",
+                                                    "errors",
+                                                    "robot_contacts",
+                                                    "wall_contacts",
+                                                    "sim_time",
+                                                    "wall_time",
+                                                    "time_limit_hit",
+                                                    "message"};
   return kColumns;
 }
 
@@ -77,6 +93,7 @@ std::string formatRow(const Row& r) {
                                            optionalCount(r.errors),
                                            optionalCount(r.robotContacts),
                                            optionalCount(r.wallContacts),
+                                           optionalNumber(r.simTime),
                                            formatNumber(r.wallTime),
                                            r.timeLimitHit ? "true" : "false",
                                            quoted(r.message)};

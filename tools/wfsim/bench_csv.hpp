@@ -24,7 +24,8 @@ struct Row {
   std::string verdict;  // valid | invalid | empty when unsolved
   std::optional<long long> conflicts, errors;
   std::optional<long long> robotContacts, wallContacts;  // --simulate only
-  double wallTime = 0.0;  // seconds around solve(), measured by the harness
+  std::optional<double> simTime;  // wall seconds the simulation took, --simulate only
+  double wallTime = 0.0;          // seconds around solve(), measured by the harness
   bool timeLimitHit = false;
   std::string message;
 };

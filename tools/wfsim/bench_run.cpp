@@ -37,8 +37,10 @@ void validateInto(Row& row, const Scenario& scenario, Plan& plan) {
 }
 
 void simulateInto(Row& row, const Scenario& scenario, const Plan& plan) {
+  const auto start = std::chrono::steady_clock::now();
   try {
     const sim::SimResult result = sim::simulate(scenario, plan, sim::SimOptions{});
+    row.simTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     row.robotContacts = result.robotContacts;
     row.wallContacts = result.wallContacts;
   } catch (const std::exception& e) {
