@@ -53,29 +53,61 @@ double segmentCellDistance(const Vec2& a, const Vec2& b, Cell c) {
   return segmentSquareDistance(a, b, centerOf(c));
 }
 
+namespace {
+
+// Calls f(cell) for every cell that the disc of radius r swept along a-b may touch, row by row
+// within the segment's band (not its whole bounding box, which is large for diagonals); stops when
+// f returns true.
+template <class F>
+void forEachCellNearSegment(const Vec2& a, const Vec2& b, double r, F&& f) {
+  const double reach = r + 0.5;
+  const int y0 = static_cast<int>(std::floor(std::min(a.y(), b.y()) - r + 0.5));
+  const int y1 = static_cast<int>(std::floor(std::max(a.y(), b.y()) + r + 0.5));
+  const Vec2 d = b - a;
+  for (int y = y0; y <= y1; ++y) {
+    // The part of the segment within `reach` of this row's centre line, in x.
+    double s0 = 0.0, s1 = 1.0;
+    if (std::abs(d.y()) > 1e-12) {
+      double sa = (y - reach - a.y()) / d.y(), sb = (y + reach - a.y()) / d.y();
+      if (sa > sb) std::swap(sa, sb);
+      s0 = std::max(s0, sa);
+      s1 = std::min(s1, sb);
+      if (s0 > s1) continue;
+    }
+    const double xa = a.x() + d.x() * s0, xb = a.x() + d.x() * s1;
+    const int x0 = static_cast<int>(std::floor(std::min(xa, xb) - r + 0.5));
+    const int x1 = static_cast<int>(std::floor(std::max(xa, xb) + r + 0.5));
+    for (int x = x0; x <= x1; ++x) {
+      if (f(Cell{x, y})) return;
+    }
+  }
+}
+
+}  // namespace
+
 WallPenetration wallPenetration(const GridMap& map, const Vec2& a, const Vec2& b, double r,
                                 const std::vector<std::uint8_t>* extraBlocked) {
   WallPenetration worst;
-  const Vec2 lo = a.cwiseMin(b).array() - r, hi = a.cwiseMax(b).array() + r;
-  const int x0 = static_cast<int>(std::floor(lo.x() + 0.5)),
-            x1 = static_cast<int>(std::floor(hi.x() + 0.5));
-  const int y0 = static_cast<int>(std::floor(lo.y() + 0.5)),
-            y1 = static_cast<int>(std::floor(hi.y() + 0.5));
-  for (int y = y0; y <= y1; ++y) {
-    for (int x = x0; x <= x1; ++x) {
-      const Cell c{x, y};
-      const bool isBlocked = map.blocked(c) || (extraBlocked && (*extraBlocked)[map.index(c)]);
-      if (!isBlocked) continue;
+  forEachCellNearSegment(a, b, r, [&](Cell c) {
+    if (map.blocked(c) || (extraBlocked && (*extraBlocked)[map.index(c)])) {
       const double depth = r - segmentSquareDistance(a, b, centerOf(c));
       if (depth > worst.depth) worst = {depth, c};
     }
-  }
+    return false;
+  });
   return worst;
 }
 
 bool discLineOfSight(const GridMap& map, const Vec2& a, const Vec2& b, double r,
                      const std::vector<std::uint8_t>* extraBlocked) {
-  return wallPenetration(map, a, b, r, extraBlocked).depth <= kPlanningTolerance;
+  bool clear = true;
+  forEachCellNearSegment(a, b, r, [&](Cell c) {
+    if (map.blocked(c) || (extraBlocked && (*extraBlocked)[map.index(c)])) {
+      clear = r - segmentSquareDistance(a, b, centerOf(c)) <= kPlanningTolerance;
+    }
+    return !clear;
+  });
+  return clear;
 }
 
 GridSearch::GridSearch(const GridMap& map)

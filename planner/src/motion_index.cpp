@@ -6,7 +6,47 @@
 namespace wfsim {
 
 MotionIndex::MotionIndex(int width, int height)
-    : width_(width), height_(height), buckets_(static_cast<std::size_t>(width) * height) {}
+    : width_(width),
+      height_(height),
+      buckets_(static_cast<std::size_t>(width) * height),
+      folded_(buckets_.size(), 0),
+      unsafe_(buckets_.size()) {}
+
+namespace {
+
+// Inserts iv into the sorted, disjoint list, merging what it overlaps.
+void insertMerged(std::vector<Interval>& list, Interval iv) {
+  auto first = std::lower_bound(list.begin(), list.end(), iv.lo,
+                                [](const Interval& x, double lo) { return x.hi < lo; });
+  auto last = first;
+  while (last != list.end() && last->lo <= iv.hi) {
+    iv.lo = std::min(iv.lo, last->lo);
+    iv.hi = std::max(iv.hi, last->hi);
+    ++last;
+  }
+  first = list.erase(first, last);
+  list.insert(first, iv);
+}
+
+}  // namespace
+
+const std::vector<Interval>* MotionIndex::unsafeAtCentre(Cell cell, double r) const {
+  if (r >= 0.5 || cell.x < 0 || cell.y < 0 || cell.x >= width_ || cell.y >= height_) return nullptr;
+  if (cachedRadius_ < 0.0) cachedRadius_ = r;
+  if (r != cachedRadius_) return nullptr;
+  // A disc of radius < 0.5 at the centre stays inside its cell, so every piece that can reach it
+  // is filed in this cell's bucket.
+  const int c = cell.y * width_ + cell.x;
+  const std::vector<int>& bucket = buckets_[c];
+  const Vec2 p = centerOf(cell);
+  for (std::size_t k = folded_[c]; k < bucket.size(); ++k) {
+    const Entry& e = entries_[bucket[k]];
+    const Interval iv = forbiddenDepartures(p, p, 0.0, r, e.motion, e.radius);
+    if (!iv.empty()) insertMerged(unsafe_[c], iv);
+  }
+  folded_[c] = static_cast<std::uint32_t>(bucket.size());
+  return &unsafe_[c];
+}
 
 int MotionIndex::clampX(double x) const {
   return std::clamp(static_cast<int>(std::floor(x + 0.5)), 0, width_ - 1);
@@ -32,14 +72,20 @@ void MotionIndex::add(int agent, const Trajectory& trajectory, double radius) {
 
 std::vector<Interval> safeIntervals(const MotionIndex& index, const Vec2& p, double r,
                                     double from) {
-  std::vector<Interval> unsafe;
-  const Vec2 lo = p.array() - r, hi = p.array() + r;
-  index.forEachNear(lo, hi, from, kInfinity, [&](const MotionIndex::Entry& e) {
-    const Interval iv = forbiddenDepartures(p, p, 0.0, r, e.motion, e.radius);
-    if (!iv.empty() && iv.hi > from) unsafe.push_back(iv);
-  });
-  std::sort(unsafe.begin(), unsafe.end(),
-            [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
+  const Cell cell{static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y()))};
+  const std::vector<Interval>* cached =
+      centerOf(cell) == p ? index.unsafeAtCentre(cell, r) : nullptr;
+  std::vector<Interval> fresh;
+  if (!cached) {
+    const Vec2 lo = p.array() - r, hi = p.array() + r;
+    index.forEachNear(lo, hi, from, kInfinity, [&](const MotionIndex::Entry& e) {
+      const Interval iv = forbiddenDepartures(p, p, 0.0, r, e.motion, e.radius);
+      if (!iv.empty() && iv.hi > from) fresh.push_back(iv);
+    });
+    std::sort(fresh.begin(), fresh.end(),
+              [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
+  }
+  const std::vector<Interval>& unsafe = cached ? *cached : fresh;
   std::vector<Interval> safe;
   double t = from;
   for (const Interval& iv : unsafe) {
@@ -54,19 +100,25 @@ std::optional<double> earliestDeparture(const MotionIndex& index, const Vec2& a,
                                         double duration, double r, double earliest, double latest) {
   std::vector<Interval> forbidden;
   const Vec2 lo = a.cwiseMin(b).array() - r, hi = a.cwiseMax(b).array() + r;
-  index.forEachNear(lo, hi, earliest, latest + duration, [&](const MotionIndex::Entry& e) {
-    const Interval iv = forbiddenDepartures(a, b, duration, r, e.motion, e.radius);
-    if (!iv.empty() && iv.hi > earliest) forbidden.push_back(iv);
-  });
-  std::sort(forbidden.begin(), forbidden.end(),
-            [](const Interval& x, const Interval& y) { return x.lo < y.lo; });
-  double t = earliest;
-  for (const Interval& iv : forbidden) {
-    if (iv.lo >= t) break;
-    t = std::max(t, iv.hi);
+  // Look ahead in a growing window: a piece starting after windowEnd + duration can only forbid
+  // departures after windowEnd, so an answer inside the window is exact.
+  for (double window = 4.0 + 2.0 * duration;; window *= 4.0) {
+    const double windowEnd = std::min(earliest + window, latest);
+    forbidden.clear();
+    index.forEachNear(lo, hi, earliest, windowEnd + duration, [&](const MotionIndex::Entry& e) {
+      const Interval iv = forbiddenDepartures(a, b, duration, r, e.motion, e.radius);
+      if (!iv.empty() && iv.hi > earliest) forbidden.push_back(iv);
+    });
+    std::sort(forbidden.begin(), forbidden.end(),
+              [](const Interval& x, const Interval& y) { return x.lo < y.lo; });
+    double t = earliest;
+    for (const Interval& iv : forbidden) {
+      if (iv.lo >= t) break;
+      t = std::max(t, iv.hi);
+    }
+    if (t <= windowEnd) return t;
+    if (windowEnd >= latest || !std::isfinite(t)) return std::nullopt;
   }
-  if (t > latest || !std::isfinite(t)) return std::nullopt;
-  return t;
 }
 
 bool moveCollides(const MotionIndex& index, const Vec2& a, const Vec2& b, double t0,

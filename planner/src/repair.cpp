@@ -232,6 +232,7 @@ class RepairPlanner : public Planner {
         failed.stats.set("time_limit_hit", true);
         return failed;
       }
+      tr.simplify();  // fewer, longer pieces: a smaller index and a smaller plan
       lastMotion = std::max(lastMotion, tr.endTime());
       index.add(i, tr, agent.radius);
       pathLengthSum += pathLength(path);

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "wfsim/collision.hpp"
+#include "wfsim/grid_map.hpp"
 #include "wfsim/trajectory.hpp"
 
 namespace wfsim {
@@ -21,6 +22,11 @@ class MotionIndex {
   MotionIndex(int width, int height);
 
   void add(int agent, const Trajectory& trajectory, double radius);
+
+  // The merged times at which a disc of radius r resting at the centre of `cell` overlaps an
+  // indexed trajectory, kept up to date as trajectories are added. Valid for one radius below 0.5
+  // (the first one asked for); nullptr for any other, and the caller computes them afresh.
+  const std::vector<Interval>* unsafeAtCentre(Cell cell, double r) const;
   double maxRadius() const { return maxRadius_; }
   const std::vector<Entry>& entries() const { return entries_; }
 
@@ -56,6 +62,10 @@ class MotionIndex {
   // Query de-duplication scratch; the index belongs to one planning run, never shared by threads.
   mutable std::vector<std::uint32_t> seen_;
   mutable std::uint32_t stamp_ = 0;
+  // Cache of unsafeAtCentre(): per cell, how many bucket entries are folded in and the result.
+  mutable double cachedRadius_ = -1.0;
+  mutable std::vector<std::uint32_t> folded_;
+  mutable std::vector<std::vector<Interval>> unsafe_;
 };
 
 // The maximal time intervals within [from, inf) in which a disc of radius r resting at p overlaps
