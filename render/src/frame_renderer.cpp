@@ -14,6 +14,8 @@
 
 #include "draw_batch.hpp"
 #include "font.hpp"
+#include "gl_texture.hpp"
+#include "sprites.hpp"
 #include "text.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/render/frame_state.hpp"
@@ -53,6 +55,10 @@ std::string algorithmOf(const Plan& plan) {
   return "plan";
 }
 
+struct Box {
+  int x0, y0, x1, y1;
+};
+
 }  // namespace
 
 struct FrameRenderer::Impl {
@@ -73,9 +79,15 @@ struct FrameRenderer::Impl {
   std::vector<std::string> labels;
   std::vector<Rgba> colors;
   std::unique_ptr<TextPainter> text;
+  std::unique_ptr<DiscSprite> discs;
+  std::unique_ptr<LabelAtlas> labelAtlas;
   std::unique_ptr<GlTexture> background;
   ShapeBatch shapes;
-  TexturedBatch quads, halos, glyphs;
+  TexturedBatch restore, sprites, labelQuads, glyphs;
+  // Pixel boxes drawn over the background last frame: only they are restored, since a full-frame
+  // copy costs more than everything else in a frame.
+  std::vector<Box> dirty;
+  bool fullRedraw = true;
 
   int width() const { return context->width(); }
   int height() const { return context->height(); }
@@ -147,33 +159,55 @@ struct FrameRenderer::Impl {
     glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 0, 0, width(), height(), 0);
   }
 
-  void drawBackground() {
-    quads.clear();
+  // Marks the pixels around (x0, y0)-(x1, y1) for restoring next frame.
+  void touch(double x0, double y0, double x1, double y1) {
+    const int a = std::max(0, static_cast<int>(std::floor(x0)) - 1);
+    const int b = std::max(0, static_cast<int>(std::floor(y0)) - 1);
+    const int c = std::min(width(), static_cast<int>(std::ceil(x1)) + 1);
+    const int d = std::min(height(), static_cast<int>(std::ceil(y1)) + 1);
+    if (a < c && b < d) dirty.push_back({a, b, c, d});
+  }
+  void touch(const Vec2& c, double r) { touch(c.x() - r, c.y() - r, c.x() + r, c.y() + r); }
+
+  void restoreBackground() {
+    restore.clear();
+    const double w = width(), h = height();
     // The texture's first row is the bottom of the window.
-    quads.quad(0, 0, width(), height(), 0, 1, 1, 0, Rgba{255, 255, 255, 255});
+    auto box = [&](double x0, double y0, double x1, double y1) {
+      restore.quad(x0, y0, x1, y1, x0 / w, 1 - y0 / h, x1 / w, 1 - y1 / h, Rgba{});
+    };
+    if (fullRedraw) {
+      box(0, 0, w, h);
+    } else {
+      for (const Box& b : dirty) box(b.x0, b.y0, b.x1, b.y1);
+    }
+    fullRedraw = false;
+    dirty.clear();
     glDisable(GL_BLEND);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-    quads.draw(background->id());
+    restore.draw(background->id());
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
     glEnable(GL_BLEND);
   }
 
   void drawRobots(const FrameState& state) {
-    shapes.clear();
+    sprites.clear();
     const double s = view.scale;
+    const double ring = std::max(1.5, 0.1 * s);
     for (std::size_t i = 0; i < state.robots.size(); ++i) {
       const RobotState& r = state.robots[i];
       const Vec2 c = view.toPixel(r.position);
       const double radius = radiusPx(static_cast<int>(i));
       const double rim = std::clamp(0.12 * radius, 0.8, 2.5);
-      if (r.waiting && !r.inContact) {
-        shapes.ring(c, radius + 0.5, radius + 0.5 + std::max(1.5, 0.1 * s), kWaitColor);
-      }
+      if (r.waiting && !r.inContact) discs->disc(sprites, c, radius + 0.5 + ring, kWaitColor);
       Rgba fill = r.inContact ? kContactColor : colors[i];
       if (r.finished && !r.inContact) fill = mix(fill, kFreeColor, 0.45);
-      shapes.disc(c, radius, kOutlineColor);
-      shapes.disc(c, radius - rim, fill);
+      discs->disc(sprites, c, radius, kOutlineColor);
+      discs->disc(sprites, c, radius - rim, fill);
+      touch(c, radius + ring + 2.0);
     }
+    sprites.draw(discs->texture());
+    shapes.clear();
     for (const ContactMarker& m : state.markers) {
       const Vec2 c = view.toPixel(m.position);
       const double size = std::max(4.0, 0.28 * s);
@@ -182,21 +216,24 @@ struct FrameRenderer::Impl {
       shapes.ring(c, size - w, size, color);
       shapes.line(c - Vec2(size, size) * 0.6, c + Vec2(size, size) * 0.6, w, color);
       shapes.line(c - Vec2(size, -size) * 0.6, c + Vec2(size, -size) * 0.6, w, color);
+      touch(c, size + w + 1.0);
     }
     shapes.draw();
   }
 
   void drawText(const FrameState& state) {
-    halos.clear();
+    labelQuads.clear();
     glyphs.clear();
     if (drawLabels) {
       for (std::size_t i = 0; i < state.robots.size(); ++i) {
         const Vec2 c = view.toPixel(state.robots[i].position);
         const double r = radiusPx(static_cast<int>(i));
-        const int x = static_cast<int>(std::lround(c.x() + 0.75 * r));
+        // Up and to the right of the disc, clear of its centre.
+        const int x = static_cast<int>(std::lround(c.x() + 0.75 * r)) - labelScale;
         const int y =
-            static_cast<int>(std::lround(c.y() - 0.75 * r)) - font::kGlyphHeight * labelScale;
-        text->text(glyphs, &halos, labels[i], x, y, labelScale, kTextColor, kHaloColor);
+            static_cast<int>(std::lround(c.y() - 0.75 * r)) - labelAtlas->height() + labelScale;
+        labelAtlas->label(labelQuads, static_cast<int>(i), x, y);
+        touch(x, y, x + labelAtlas->width(static_cast<int>(i)), y + labelAtlas->height());
       }
     }
     char line[256];
@@ -205,7 +242,8 @@ struct FrameRenderer::Impl {
                   state.haveContacts ? std::to_string(state.contactsSoFar).c_str() : "-");
     const int pad = (hudHeight - font::kGlyphHeight * hudScale) / 2;
     text->text(glyphs, nullptr, line, pad + 2, pad, hudScale, kTextColor);
-    halos.draw(text->texture());
+    touch(0, 0, width(), hudHeight);
+    labelQuads.draw(labelAtlas->texture());
     glyphs.draw(text->texture());
   }
 };
@@ -243,6 +281,8 @@ FrameRenderer::FrameRenderer(const Scenario& scenario, const Plan& plan,
   m.context->makeCurrent();
   m.setUpGl();
   m.text = std::make_unique<TextPainter>();
+  m.discs = std::make_unique<DiscSprite>();
+  m.labelAtlas = std::make_unique<LabelAtlas>(m.labels, m.labelScale);
   m.drawStaticLayer();
 }
 
@@ -265,7 +305,7 @@ const std::uint8_t* FrameRenderer::render(double t) {
   Impl& m = *impl_;
   m.context->makeCurrent();
   const FrameState state = frameStateAt(m.scenario, m.plan, m.contacts, t);
-  m.drawBackground();
+  m.restoreBackground();
   m.drawRobots(state);
   m.drawText(state);
   return m.context->finishFrame();

@@ -8,20 +8,9 @@
 #include <string>
 
 #include "draw_batch.hpp"
+#include "gl_texture.hpp"
 
 namespace wfsim::render {
-
-class GlTexture {
- public:
-  GlTexture() { glGenTextures(1, &id_); }
-  ~GlTexture() { glDeleteTextures(1, &id_); }
-  GlTexture(const GlTexture&) = delete;
-  GlTexture& operator=(const GlTexture&) = delete;
-  GLuint id() const { return id_; }
-
- private:
-  GLuint id_ = 0;
-};
 
 class TextPainter {
  public:
