@@ -72,6 +72,10 @@ void PhysicsWorld::setVelocity(int agent, const Vec2& v) {
   robots_[agent]->SetLinearVelocity(b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())));
 }
 
+void PhysicsWorld::park(int agent) {
+  if (robots_[agent]->IsAwake()) robots_[agent]->SetAwake(false);
+}
+
 Vec2 PhysicsWorld::position(int agent) const {
   const b2Vec2& p = robots_[agent]->GetPosition();
   return Vec2(p.x, p.y);
@@ -81,39 +85,37 @@ void PhysicsWorld::step(double dt) {
   world_->Step(static_cast<float>(dt), kVelocityIterations, kPositionIterations);
 }
 
-void PhysicsWorld::samplePairs(std::vector<PairSample>& out) {
-  out.clear();
-  for (b2Contact* c = world_->GetContactList(); c; c = c->GetNext()) {
-    b2Fixture* fa = c->GetFixtureA();
-    b2Fixture* fb = c->GetFixtureB();
-    long long ta = untag(fa->GetUserData().pointer), tb = untag(fb->GetUserData().pointer);
-    if (ta < 0 && tb < 0) continue;
-    const b2Transform& xa = fa->GetBody()->GetTransform();
-    const b2Transform& xb = fb->GetBody()->GetTransform();
-    // Box2D's own narrow phase, at the positions the step ended with.
-    b2Manifold m;
-    c->Evaluate(&m, xa, xb);
-    PairSample s;
-    if (m.pointCount > 0) {
-      b2WorldManifold wm;
-      wm.Initialize(&m, xa, fa->GetShape()->m_radius, xb, fb->GetShape()->m_radius);
-      int deepest = 0;
-      for (int k = 1; k < m.pointCount; ++k) {
-        if (wm.separations[k] < wm.separations[deepest]) deepest = k;
-      }
-      s.depth = -static_cast<double>(wm.separations[deepest]);
-      s.point = Vec2(wm.points[deepest].x, wm.points[deepest].y);
-    }
-    if (ta < 0) std::swap(ta, tb);
-    s.a = static_cast<int>(ta - 1);
-    if (tb < 0) {
-      s.box = static_cast<int>(-tb - 1);
-    } else {
-      s.b = static_cast<int>(tb - 1);
-      if (s.a > s.b) std::swap(s.a, s.b);
-    }
-    out.push_back(s);
+bool PhysicsWorld::identify(b2Contact* c, PairSample& s) {
+  long long ta = untag(c->GetFixtureA()->GetUserData().pointer);
+  long long tb = untag(c->GetFixtureB()->GetUserData().pointer);
+  if (ta < 0 && tb < 0) return false;
+  if (ta < 0) std::swap(ta, tb);
+  s.a = static_cast<int>(ta - 1);
+  if (tb < 0) {
+    s.box = static_cast<int>(-tb - 1);
+  } else {
+    s.b = static_cast<int>(tb - 1);
+    if (s.a > s.b) std::swap(s.a, s.b);
   }
+  return true;
+}
+
+void PhysicsWorld::evaluate(b2Contact* c, PairSample& s) {
+  b2Fixture* fa = c->GetFixtureA();
+  b2Fixture* fb = c->GetFixtureB();
+  const b2Transform& xa = fa->GetBody()->GetTransform();
+  const b2Transform& xb = fb->GetBody()->GetTransform();
+  b2Manifold m;
+  c->Evaluate(&m, xa, xb);
+  if (m.pointCount == 0) return;
+  b2WorldManifold wm;
+  wm.Initialize(&m, xa, fa->GetShape()->m_radius, xb, fb->GetShape()->m_radius);
+  int deepest = 0;
+  for (int k = 1; k < m.pointCount; ++k) {
+    if (wm.separations[k] < wm.separations[deepest]) deepest = k;
+  }
+  s.depth = -static_cast<double>(wm.separations[deepest]);
+  s.point = Vec2(wm.points[deepest].x, wm.points[deepest].y);
 }
 
 }  // namespace wfsim::sim

@@ -30,11 +30,25 @@ class PhysicsWorld {
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
 
   void setVelocity(int agent, const Vec2& v);
+  // Puts a robot that rests on its reference to sleep, which saves Box2D an island per robot and
+  // step. World sleeping stays off, so nothing else sleeps; a touch from an awake body (physical
+  // mode) or a new velocity wakes it.
+  void park(int agent);
   Vec2 position(int agent) const;
   void step(double dt);
-  // Every robot-robot and robot-wall pair whose fat bounding boxes overlap; a superset of the
-  // pairs that can have touched during the last step.
-  void samplePairs(std::vector<PairSample>& out);
+  // Every robot-robot and robot-wall pair whose fat bounding boxes overlap (a superset of the
+  // pairs that can have touched during the last step) for which wanted(a, b, box) holds.
+  template <class Wanted>
+  void samplePairs(std::vector<PairSample>& out, Wanted&& wanted) {
+    out.clear();
+    for (b2Contact* c = world_->GetContactList(); c; c = c->GetNext()) {
+      PairSample s;
+      if (identify(c, s) && wanted(s.a, s.b, s.box)) {
+        evaluate(c, s);
+        out.push_back(s);
+      }
+    }
+  }
   const std::vector<WallBox>& boxes() const { return boxes_; }
 
  private:
@@ -42,6 +56,11 @@ class PhysicsWorld {
   class NoResponse : public b2ContactListener {
     void PreSolve(b2Contact* contact, const b2Manifold*) override { contact->SetEnabled(false); }
   };
+
+  // Fills in the pair; false for a pair of two wall boxes.
+  static bool identify(b2Contact* contact, PairSample& s);
+  // Box2D's own narrow phase, at the positions the last step ended with.
+  static void evaluate(b2Contact* contact, PairSample& s);
 
   NoResponse noResponse_;  // declared before the world, which refers to it
   std::unique_ptr<b2World> world_;

@@ -95,6 +95,7 @@ void writeSimResultFile(const std::filesystem::path& path, const SimResult& r,
   out << YAML::Key << "max_tracking_error" << YAML::Value << number(r.maxTrackingError);
   out << YAML::Key << "simulated_time" << YAML::Value << number(r.simulatedTime);
   out << YAML::Key << "wall_time" << YAML::Value << number(r.wallTime);
+  out << YAML::Key << "cpu_time" << YAML::Value << number(r.cpuTime);
   out << YAML::Key << "steps" << YAML::Value << r.steps;
   out << YAML::Key << "real_time_factor" << YAML::Value << number(r.realTimeFactor);
   out << YAML::Key << "disagreements" << YAML::Value << r.disagreements;
@@ -163,6 +164,7 @@ SimResult readSimResultFile(const std::filesystem::path& path, const Scenario& s
   r.maxTrackingError = in.real(root, "max_tracking_error");
   r.simulatedTime = in.real(root, "simulated_time");
   r.wallTime = in.real(root, "wall_time");
+  if (root["cpu_time"]) r.cpuTime = in.real(root, "cpu_time");
   r.steps = in.scalar<long long>(root, "steps");
   r.realTimeFactor = in.real(root, "real_time_factor");
   r.disagreements = in.scalar<int>(root, "disagreements");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <string>
 
 #include "contact_log.hpp"
@@ -19,6 +20,9 @@ namespace {
 // Physical mode: a robot pushed off its reference catches up at most this many times its speed,
 // so a released robot does not shoot through its neighbours.
 constexpr double kCatchUpSpeedFactor = 2.0;
+// A robot whose reference rests and which sits this close to it is parked (float positions
+// cannot land closer than their rounding).
+constexpr double kParkDistance = 1e-5;
 // Plans reaching further than this are refused before float positions lose all precision.
 constexpr double kMaxCoordinate = 1e6;
 
@@ -67,6 +71,7 @@ SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions&
   checkOptions(options);
   checkSchedule(scenario, plan);
   const auto clockStart = std::chrono::steady_clock::now();
+  const std::clock_t cpuStart = std::clock();
   const Plan executed = applyFaults(plan, options);
   const int n = static_cast<int>(scenario.agents.size());
 
@@ -81,10 +86,10 @@ SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions&
   }
 
   std::vector<ReferenceCursor> refs;
-  std::vector<Vec2> prev(n), cur(n);
+  std::vector<Vec2> prev(n), cur(n), target(n);
   for (int i = 0; i < n; ++i) {
     refs.emplace_back(executed.schedule[i].trajectory);
-    prev[i] = refs[i].at(0.0);
+    prev[i] = target[i] = refs[i].at(0.0);
   }
   PhysicsWorld world(scenario, prev, options.mode);
   ContactLog log;
@@ -97,7 +102,11 @@ SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions&
   for (int i = 0; i < n; ++i) cur[i] = world.position(i);
   for (long long k = 0;; ++k) {
     const double t = static_cast<double>(k) / options.hz;
-    world.samplePairs(samples);
+    // A pair in which nothing moved keeps its depth; only an open contact needs it again.
+    auto moved = [&](int i) { return k == 0 || prev[i] != cur[i]; };
+    world.samplePairs(samples, [&](int a, int b, int box) {
+      return moved(a) || (b >= 0 && moved(b)) || log.active(pairKey(a, b, box));
+    });
     for (const PairSample& s : samples) {
       const std::uint64_t key = pairKey(s.a, s.b, s.box);
       const bool deeper = s.depth > options.tolerance;
@@ -116,8 +125,15 @@ SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions&
 
     const double next = static_cast<double>(k + 1) / options.hz;
     for (int i = 0; i < n; ++i) {
+      const Vec2 goal = refs[i].at(next);
+      const bool resting = goal == target[i] && (goal - cur[i]).norm() < kParkDistance;
+      target[i] = goal;
+      if (resting) {
+        world.park(i);
+        continue;
+      }
       // Dead-beat: the velocity that lands the body on its reference at the end of the step.
-      Vec2 v = (refs[i].at(next) - cur[i]) / dt;
+      Vec2 v = (goal - cur[i]) / dt;
       if (options.mode == Mode::kPhysical)
         v = clampedNorm(v, kCatchUpSpeedFactor * scenario.agents[i].speed);
       world.setVelocity(i, v);
@@ -126,8 +142,7 @@ SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions&
     prev.swap(cur);
     for (int i = 0; i < n; ++i) {
       cur[i] = world.position(i);
-      result.maxTrackingError =
-          std::max(result.maxTrackingError, (cur[i] - refs[i].at(next)).norm());
+      result.maxTrackingError = std::max(result.maxTrackingError, (cur[i] - target[i]).norm());
     }
   }
 
@@ -138,6 +153,7 @@ SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions&
   result.simulatedTime = static_cast<double>(steps) / options.hz;
   result.wallTime = std::max(
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count(), 1e-9);
+  result.cpuTime = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
   result.realTimeFactor = result.simulatedTime / result.wallTime;
   result.mode = options.mode;
   result.hz = options.hz;
@@ -149,11 +165,11 @@ std::string summaryLine(const SimResult& r) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "%s: %d contacts (%d robot-robot, %d robot-wall), %lld steps at %g Hz, "
-                "simulated %.3f s in %.3f s wall (real-time factor %.1f), max tracking error "
-                "%.3g, %d swept-test disagreements",
+                "simulated %.3f s in %.3f s wall, %.3f s cpu (real-time factor %.1f), max "
+                "tracking error %.3g, %d swept-test disagreements",
                 modeName(r.mode).c_str(), r.robotContacts + r.wallContacts, r.robotContacts,
-                r.wallContacts, r.steps, r.hz, r.simulatedTime, r.wallTime, r.realTimeFactor,
-                r.maxTrackingError, r.disagreements);
+                r.wallContacts, r.steps, r.hz, r.simulatedTime, r.wallTime, r.cpuTime,
+                r.realTimeFactor, r.maxTrackingError, r.disagreements);
   return buf;
 }
 

@@ -65,6 +65,7 @@ struct SimResult {
   double maxTrackingError = 0.0;
   double simulatedTime = 0.0;
   double wallTime = 0.0;
+  double cpuTime = 0.0;  // processor time of the run; on a busy machine less than wallTime
   long long steps = 0;
   double realTimeFactor = 0.0;
   int disagreements = 0;                       // steps where the exact swept test and Box2D differ
