@@ -91,6 +91,22 @@ TEST(Contacts, TouchingAndPartingIsNoContact) {
   EXPECT_NEAR(deeper.contacts[0].maxDepth, 3e-4, 1e-5);
 }
 
+// A robot at rest is parked to save work; in physical mode a robot driving into it must still
+// push it away.
+TEST(Contacts, PhysicalModePushesARobotAtRest) {
+  const Scenario s = openScenario(6, 1, {{{3, 0}, {3, 0}}, {{0, 0}, {2, 0}}});
+  // Agent 1 drives to x = 2.5, half a cell into agent 0, and stays there.
+  const Plan p = planOf(s, {{{0, Vec2(3, 0)}}, {{0, Vec2(0, 0)}, {2.5, Vec2(2.5, 0)}}});
+  const SimResult physical = run(s, p, Mode::kPhysical);
+  ASSERT_EQ(physical.robotContacts, 1);
+  // Agent 0 gives way by about 2r - 0.5, less Box2D's slop.
+  EXPECT_GT(physical.maxTrackingError, 2 * r - 0.5 - 0.02);
+  const SimResult detect = run(s, p);
+  ASSERT_EQ(detect.robotContacts, 1);
+  EXPECT_NEAR(detect.contacts[0].maxDepth, 2 * r - 0.5, 1e-5);
+  EXPECT_LT(detect.maxTrackingError, 1e-5);
+}
+
 // A robot moving diagonally past the lower-left corner (2.5, 2.5) of the blocked cell (3, 3),
 // reaching `graze` into it at the corner only.
 Plan cornerGrazePlan(const Scenario& s, double graze) {
