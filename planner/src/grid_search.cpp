@@ -138,7 +138,8 @@ std::vector<Cell> GridSearch::aStar(Cell start, Cell goal,
   return thetaStar(start, goal, -1.0, extraBlocked);
 }
 
-// radius < 0 selects plain 4-connected A*; otherwise Theta* parent shortcuts with disc sight.
+// radius < 0 selects plain 4-connected A*; otherwise Lazy Theta* (Nash et al. 2010): a generated
+// cell takes its parent's parent on trust, and the line of sight is checked once, on expansion.
 std::vector<Cell> GridSearch::thetaStar(Cell start, Cell goal, double radius,
                                         const std::vector<std::uint8_t>* extraBlocked) {
   ++run_;
@@ -161,6 +162,9 @@ std::vector<Cell> GridSearch::thetaStar(Cell start, Cell goal, double radius,
       closed_[i] = 0;
     }
   };
+  auto distance = [&](int i, int j) {
+    return (centerOf(map_.cellAt(i)) - centerOf(map_.cellAt(j))).norm();
+  };
   std::priority_queue<OpenNode> open;
   const int s = map_.index(start), t = map_.index(goal);
   touch(s);
@@ -171,9 +175,29 @@ std::vector<Cell> GridSearch::thetaStar(Cell start, Cell goal, double radius,
     const OpenNode n = open.top();
     open.pop();
     if (closed_[n.cell] || n.g > g_[n.cell]) continue;
+    const Cell c = map_.cellAt(n.cell);
+    if (anyAngle && parent_[n.cell] != n.cell) {
+      const int par = parent_[n.cell];
+      const bool adjacent =
+          std::abs(map_.cellAt(par).x - c.x) + std::abs(map_.cellAt(par).y - c.y) == 1;
+      if (!adjacent &&
+          !discLineOfSight(map_, centerOf(map_.cellAt(par)), centerOf(c), radius, extraBlocked)) {
+        // No sight from the trusted parent: fall back to the best closed neighbour.
+        g_[n.cell] = kInfinity;
+        for (int k = 0; k < 4; ++k) {
+          const Cell nb{c.x + kDx[k], c.y + kDy[k]};
+          if (!map_.inBounds(nb)) continue;
+          const int ni = map_.index(nb);
+          if (generation_[ni] != run_ || !closed_[ni]) continue;
+          if (g_[ni] + 1.0 < g_[n.cell]) {
+            g_[n.cell] = g_[ni] + 1.0;
+            parent_[n.cell] = ni;
+          }
+        }
+      }
+    }
     closed_[n.cell] = 1;
     if (n.cell == t) break;
-    const Cell c = map_.cellAt(n.cell);
     for (int k = 0; k < 4; ++k) {
       const Cell nb{c.x + kDx[k], c.y + kDy[k]};
       if (blockedCell(nb)) continue;
@@ -183,12 +207,8 @@ std::vector<Cell> GridSearch::thetaStar(Cell start, Cell goal, double radius,
       int par = n.cell;
       double g = g_[n.cell] + 1.0;
       if (anyAngle && parent_[n.cell] != n.cell) {
-        const int gp = parent_[n.cell];
-        const Cell gpc = map_.cellAt(gp);
-        if (discLineOfSight(map_, centerOf(gpc), centerOf(nb), radius, extraBlocked)) {
-          par = gp;
-          g = g_[gp] + (centerOf(gpc) - centerOf(nb)).norm();
-        }
+        par = parent_[n.cell];
+        g = g_[par] + distance(par, ni);
       }
       if (g < g_[ni] - 1e-12) {
         g_[ni] = g;

@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/planner.hpp"
+#include "wfsim/render/renderer.hpp"
 #include "wfsim/sim/simulator.hpp"
 #include "wfsim/validator.hpp"
 
