@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "async_writer.hpp"
 #include "video_encoder.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/render/frame_renderer.hpp"
@@ -64,26 +65,29 @@ RenderSummary renderVideo(const Scenario& scenario, const Plan& plan,
   const auto start = std::chrono::steady_clock::now();
   FrameRenderer renderer(scenario, plan, contacts, width, height);
   std::unique_ptr<VideoEncoder> encoder;
+  AsyncFrameWriter::Sink sink;
   if (folder) {
     std::error_code ec;
     std::filesystem::create_directories(out, ec);
     if (ec) throw InputError(out.string(), "cannot create the folder: " + ec.message());
+    sink = [out, width, height, k = 0LL](const std::uint8_t* pixels) mutable {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%06lld.png", k++);
+      writePng(out / name, pixels, width, height, /*fast=*/true);
+    };
   } else {
     encoder = std::make_unique<VideoEncoder>(out, width, height, options.fps);
+    sink = [&encoder](const std::uint8_t* pixels) { encoder->write(pixels); };
   }
+  // Destroyed before the encoder: an early exit stops the writer thread, then ffmpeg.
+  AsyncFrameWriter writer(static_cast<std::size_t>(width) * height * 4, std::move(sink));
   ProgressBar bar(frames, options.progress);
   for (long long k = 0; k < frames; ++k) {
     const double t = options.from + static_cast<double>(k) * options.speed / options.fps;
-    const std::uint8_t* pixels = renderer.render(t);
-    if (encoder) {
-      encoder->write(pixels);
-    } else {
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%06lld.png", k);
-      writePng(out / name, pixels, width, height, /*fast=*/true);
-    }
+    writer.put(renderer.render(t));
     bar.update(k + 1);
   }
+  writer.finish();
   if (encoder) encoder->finish();
   bar.finish();
   RenderSummary summary;
