@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "sim_test_util.hpp"
+#include "wfsim/errors.hpp"
 #include "wfsim/sim/simulator.hpp"
 #include "wfsim/validator.hpp"
 
@@ -179,6 +180,37 @@ TEST(Contacts, SweptTestCatchesAGrazeBetweenSamples) {
   EXPECT_NEAR(d.t, 2.0, 1e-9);
   // At 240 Hz the samples see it.
   EXPECT_EQ(run(s, p).wallContacts, 1);
+}
+
+TEST(Contacts, MalformedSchedulesAndOptionsAreInputErrors) {
+  const Scenario s = openScenario(5, 1, {{{0, 0}, {4, 0}}});
+  const Plan ok = planOf(s, {{{0, Vec2(0, 0)}, {4, Vec2(4, 0)}}});
+  auto withOptions = [&](auto edit) {
+    SimOptions o;
+    edit(o);
+    return o;
+  };
+  EXPECT_THROW(simulate(s, ok, withOptions([](SimOptions& o) { o.hz = 0; })), InputError);
+  EXPECT_THROW(simulate(s, ok, withOptions([](SimOptions& o) { o.hz = NAN; })), InputError);
+  EXPECT_THROW(simulate(s, ok, withOptions([](SimOptions& o) { o.tolerance = -1; })), InputError);
+  EXPECT_THROW(simulate(s, ok, withOptions([](SimOptions& o) {
+                          o.delays = {{3, 0, 1}};
+                        })),
+               InputError);
+  EXPECT_THROW(simulate(s, planOf(s, {{{0, Vec2(0, 0)}, {-1, Vec2(4, 0)}}}), SimOptions{}),
+               InputError);
+  EXPECT_THROW(simulate(s, planOf(s, {{}}), SimOptions{}), InputError);
+  EXPECT_THROW(simulate(s, planOf(s, {{{0, Vec2(0, 0)}, {4, Vec2(4e9, 0)}}}), SimOptions{}),
+               InputError);
+  EXPECT_THROW(simulate(s, Plan{}, SimOptions{}), InputError);
+  // A plan that would take too many steps is refused up front instead of running for hours.
+  EXPECT_THROW(
+      simulate(s, planOf(s, {{{0, Vec2(0, 0)}, {4, Vec2(4, 0)}, {9e5, Vec2(4, 0)}}}), SimOptions{}),
+      InputError);
+  // Speeds no robot can have are executed, not rejected: Box2D clamps, tracking error shows it.
+  const SimResult jump =
+      simulate(s, planOf(s, {{{0, Vec2(0, 0)}, {1, Vec2(0, 0)}, {1, Vec2(4, 0)}}}), SimOptions{});
+  EXPECT_GT(jump.maxTrackingError, 1.0);
 }
 
 }  // namespace
