@@ -70,7 +70,7 @@ TEST(Ecbs, SwapInACorridorWithAPocketIsOptimal) {
 // bound is below the optimum.
 TEST(Ecbs, MatchesJointStateOptimumOnTinyInstances) {
   Rng rng(515);
-  const int trials = 60;
+  const int trials = testing::sanitized() ? 30 : 60;
   int nontrivial = 0;
   for (int trial = 0; trial < trials; ++trial) {
     const int agents = 2 + static_cast<int>(rng.below(2));
@@ -93,7 +93,7 @@ TEST(Ecbs, MatchesJointStateOptimumOnTinyInstances) {
     EXPECT_LE(flowtimeOf(loose), 1.5 * loose.stats.number("lower_bound") + 1e-9);
   }
   // The sweep must include instances where the agents really interact.
-  EXPECT_GE(nontrivial, 10);
+  EXPECT_GE(nontrivial, trials / 6);
 }
 
 Scenario wellFormed(const GridMap& map, int agents, std::uint64_t seed) {
