@@ -281,7 +281,7 @@ FrameRenderer::FrameRenderer(const Scenario& scenario, const Plan& plan,
   m.context->makeCurrent();
   m.setUpGl();
   m.text = std::make_unique<TextPainter>();
-  m.discs = std::make_unique<DiscSprite>();
+  m.discs = std::make_unique<DiscSprite>(n > 0 ? m.radiusPx(0) : 8.0);
   m.labelAtlas = std::make_unique<LabelAtlas>(m.labels, m.labelScale);
   m.drawStaticLayer();
 }

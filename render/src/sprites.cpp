@@ -7,46 +7,37 @@
 #include "wfsim/render/style.hpp"
 
 namespace wfsim::render {
-namespace {
-
-constexpr int kDiscSize = 64;     // texels at mip level 0
-constexpr double kDiscPad = 4.0;  // texels of clear border, so the fade is not clipped
-constexpr double kDiscRadius = kDiscSize / 2.0 - kDiscPad;
-
-}  // namespace
-
-DiscSprite::DiscSprite() {
+DiscSprite::DiscSprite(double pixelRadius) {
+  // Sized so a texel is a screen pixel for the usual robot: bilinear sampling then costs llvmpipe
+  // half of what trilinear mipmapping does, and discs a little larger or smaller stay smooth.
+  size_ = std::clamp(2 * static_cast<int>(std::ceil(pixelRadius + kPad)), 8, 512);
+  radius_ = std::min(pixelRadius, size_ / 2.0 - kPad);
+  std::vector<std::uint8_t> alpha(static_cast<std::size_t>(size_) * size_);
+  for (int y = 0; y < size_; ++y) {
+    for (int x = 0; x < size_; ++x) {
+      int inside = 0;
+      for (int sy = 0; sy < 4; ++sy) {
+        for (int sx = 0; sx < 4; ++sx) {
+          const double px = x + (sx + 0.5) / 4 - size_ / 2.0;
+          const double py = y + (sy + 0.5) / 4 - size_ / 2.0;
+          inside += px * px + py * py <= radius_ * radius_;
+        }
+      }
+      alpha[y * size_ + x] = static_cast<std::uint8_t>(std::lround(inside * 255.0 / 16));
+    }
+  }
   glBindTexture(GL_TEXTURE_2D, texture_.id());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  // Each level's coverage computed exactly (16 samples a texel), not filtered from the one above.
-  int level = 0;
-  for (int size = kDiscSize; size >= 1; size /= 2, ++level) {
-    const double texel = static_cast<double>(kDiscSize) / size;
-    std::vector<std::uint8_t> alpha(static_cast<std::size_t>(size) * size);
-    for (int y = 0; y < size; ++y) {
-      for (int x = 0; x < size; ++x) {
-        int inside = 0;
-        for (int sy = 0; sy < 4; ++sy) {
-          for (int sx = 0; sx < 4; ++sx) {
-            const double px = (x + (sx + 0.5) / 4) * texel - kDiscSize / 2.0;
-            const double py = (y + (sy + 0.5) / 4) * texel - kDiscSize / 2.0;
-            inside += px * px + py * py <= kDiscRadius * kDiscRadius;
-          }
-        }
-        alpha[y * size + x] = static_cast<std::uint8_t>(std::lround(inside * 255.0 / 16));
-      }
-    }
-    glTexImage2D(GL_TEXTURE_2D, level, GL_ALPHA8, size, size, 0, GL_ALPHA, GL_UNSIGNED_BYTE,
-                 alpha.data());
-  }
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA8, size_, size_, 0, GL_ALPHA, GL_UNSIGNED_BYTE,
+               alpha.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 }
 
 void DiscSprite::disc(TexturedBatch& batch, const Vec2& center, double radius, Rgba color) const {
-  const double half = radius * (kDiscSize / 2.0) / kDiscRadius;
+  const double half = radius * (size_ / 2.0) / radius_;
   batch.quad(center.x() - half, center.y() - half, center.x() + half, center.y() + half, 0, 0, 1, 1,
              color);
 }

@@ -11,15 +11,18 @@
 
 namespace wfsim::render {
 
-// A white disc with anti-aliased coverage in alpha, mipmapped so any size stays smooth.
+// A white disc with anti-aliased coverage (16 samples a pixel) in alpha.
 class DiscSprite {
  public:
-  DiscSprite();
+  explicit DiscSprite(double pixelRadius);
   // Queues a disc of `radius` pixels (its half-coverage edge exactly there).
   void disc(TexturedBatch& batch, const Vec2& center, double radius, Rgba color) const;
   GLuint texture() const { return texture_.id(); }
 
  private:
+  static constexpr double kPad = 2.0;  // clear texels around the disc, so its fade is not cut
+  int size_ = 0;
+  double radius_ = 0.0;
   GlTexture texture_;
 };
 
