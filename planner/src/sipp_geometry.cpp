@@ -113,6 +113,45 @@ std::optional<double> IntervalQueries::earliestDeparture(const MotionIndex& inde
   return t;
 }
 
+SafeIntervalTable::SafeIntervalTable(const GridMap& map, double radius)
+    : width_(map.width()),
+      height_(map.height()),
+      radius_(radius),
+      cells_(map.cellCount(), std::vector<Interval>{{0.0, kInfinity}}) {}
+
+void SafeIntervalTable::add(const Trajectory& trajectory, double radius) {
+  const double reach = radius_ + radius;
+  for (const Motion& m : motionsOf(trajectory, kInfinity)) {
+    const Vec2 end = std::isfinite(m.t1) ? m.at(m.t1) : m.p0;
+    const int x0 = std::max(0, cellOf(std::min(m.p0.x(), end.x()) - reach));
+    const int x1 = std::min(width_ - 1, cellOf(std::max(m.p0.x(), end.x()) + reach));
+    const int y0 = std::max(0, cellOf(std::min(m.p0.y(), end.y()) - reach));
+    const int y1 = std::min(height_ - 1, cellOf(std::max(m.p0.y(), end.y()) + reach));
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        const Vec2 p(x, y);
+        const Interval iv = forbiddenDepartures(p, p, 0.0, radius_, m, radius);
+        if (!iv.empty()) subtract(y * width_ + x, iv);
+      }
+    }
+  }
+}
+
+void SafeIntervalTable::subtract(int cell, const Interval& forbidden) {
+  std::vector<Interval>& safe = cells_[cell];
+  scratch_.clear();
+  for (const Interval& s : safe) {
+    if (forbidden.hi <= s.lo || forbidden.lo >= s.hi) {
+      scratch_.push_back(s);
+      continue;
+    }
+    // Zero-length remnants are dropped, as safeIntervals() drops them.
+    if (forbidden.lo > s.lo) scratch_.push_back({s.lo, forbidden.lo});
+    if (s.hi > forbidden.hi) scratch_.push_back({forbidden.hi, s.hi});
+  }
+  safe.swap(scratch_);
+}
+
 Trajectory densified(const Trajectory& trajectory) {
   Trajectory out;
   const auto& pts = trajectory.points;

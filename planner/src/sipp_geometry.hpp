@@ -28,6 +28,7 @@ class ReservedDiscs {
   // True when a disc of radius r swept along a-b overlaps a reserved disc deeper than the
   // planning tolerance.
   bool overlaps(const Vec2& a, const Vec2& b, double r) const;
+  double maxRadius() const { return maxRadius_; }
 
  private:
   int width_;
@@ -47,6 +48,27 @@ class IntervalQueries {
                                           double latest);
 
  private:
+  std::vector<Interval> scratch_;
+};
+
+// The safe intervals of every cell for discs of one radius, brought up to date as each trajectory
+// is fixed: every agent then reads them instead of recomputing them from the index, and each
+// piece of a trajectory is examined once, for the few cells it reaches. Equal to safeIntervals()
+// from time 0.
+class SafeIntervalTable {
+ public:
+  SafeIntervalTable(const GridMap& map, double radius);
+  double radius() const { return radius_; }
+  void add(const Trajectory& trajectory, double radius);
+  const std::vector<Interval>& at(int cell) const { return cells_[cell]; }
+
+ private:
+  void subtract(int cell, const Interval& forbidden);
+
+  int width_;
+  int height_;
+  double radius_;
+  std::vector<std::vector<Interval>> cells_;  // by cell index, sorted and disjoint
   std::vector<Interval> scratch_;
 };
 

@@ -22,9 +22,10 @@ SafeIntervalSpace::SafeIntervalSpace(const GridMap& map)
       lastState_(map.cellCount(), 0) {}
 
 void SafeIntervalSpace::reset(const MotionIndex& index, const ReservedDiscs& reserved,
-                              double radius, double speed) {
+                              const SafeIntervalTable* table, double radius, double speed) {
   index_ = &index;
   reserved_ = &reserved;
+  table_ = table && table->radius() == radius ? table : nullptr;
   radius_ = radius;
   speed_ = speed;
   ++run_;
@@ -41,7 +42,12 @@ std::pair<int, int> SafeIntervalSpace::intervalsOf(int cell) {
     // A disc wider than a cell may touch the walls around its own cell even at rest.
     const bool usable = map_.free(c) && !reserved_->overlaps(p, p, radius_) &&
                         (radius_ <= 0.5 || discLineOfSightFast(map_, p, p, radius_));
-    if (usable) queries_.appendSafeIntervals(*index_, p, radius_, 0.0, intervals_);
+    if (usable && table_) {
+      const std::vector<Interval>& safe = table_->at(cell);
+      intervals_.insert(intervals_.end(), safe.begin(), safe.end());
+    } else if (usable) {
+      queries_.appendSafeIntervals(*index_, p, radius_, 0.0, intervals_);
+    }
     cellOfState_.resize(intervals_.size(), cell);
     lastState_[cell] = stateCount();
   }
@@ -53,6 +59,8 @@ bool SafeIntervalSpace::moveClear(int from, int to, bool cardinal) const {
   // A disc of radius <= 0.5 moving between the centres of two free 4-neighbours stays inside
   // their two squares.
   if ((!cardinal || radius_ > 0.5) && !discLineOfSightFast(map_, a, b, radius_)) return false;
+  // Nor can it reach a reserved disc at another cell centre when the two radii sum to at most 1.
+  if (cardinal && radius_ + reserved_->maxRadius() <= 1.0) return true;
   return !reserved_->overlaps(a, b, radius_);
 }
 

@@ -25,7 +25,9 @@ class SafeIntervalSpace {
 
   // Starts a new agent against `index` (higher-priority trajectories) and `reserved` (start
   // discs of the agents not yet planned); both must outlive the agent's search.
-  void reset(const MotionIndex& index, const ReservedDiscs& reserved, double radius, double speed);
+  // `table` (may be null) holds the same index's safe intervals when its radius is the agent's.
+  void reset(const MotionIndex& index, const ReservedDiscs& reserved,
+             const SafeIntervalTable* table, double radius, double speed);
 
   const GridMap& map() const { return map_; }
   double radius() const { return radius_; }
@@ -48,6 +50,7 @@ class SafeIntervalSpace {
   const GridMap& map_;
   const MotionIndex* index_ = nullptr;
   const ReservedDiscs* reserved_ = nullptr;
+  const SafeIntervalTable* table_ = nullptr;
   double radius_ = 0.0;
   double speed_ = 1.0;
   std::uint32_t run_ = 0;

@@ -182,3 +182,37 @@ TEST(SippGeometry, DensifiedKeepsTheTimedPath) {
 
 }  // namespace
 }  // namespace wfsim
+
+namespace wfsim {
+namespace {
+
+TEST(SippGeometry, IncrementalTableEqualsSafeIntervalsFromTheIndex) {
+  Rng rng(314);
+  GridMap map(7, 6);
+  for (int trial = 0; trial < 40; ++trial) {
+    const double r = trial % 2 ? kDefaultRadius : rng.uniform(0.2, 0.5);
+    MotionIndex index(map.width(), map.height());
+    sipp::SafeIntervalTable table(map, r);
+    int split = 0;
+    for (int k = 0; k < 8; ++k) {
+      const Trajectory tr = randomTrajectory(rng, map);
+      const double rk = rng.uniform(0.2, 0.5);
+      index.add(k, tr, rk);
+      table.add(tr, rk);
+      for (int c = 0; c < map.cellCount(); ++c) {
+        const std::vector<Interval> core = safeIntervals(index, centerOf(map.cellAt(c)), r);
+        const std::vector<Interval>& mine = table.at(c);
+        ASSERT_EQ(mine.size(), core.size()) << "trial " << trial << " cell " << c;
+        for (std::size_t i = 0; i < core.size(); ++i) {
+          EXPECT_EQ(mine[i].lo, core[i].lo);
+          EXPECT_EQ(mine[i].hi, core[i].hi);
+        }
+        split += core.size() > 1 ? 1 : 0;
+      }
+    }
+    EXPECT_GT(split, 0);
+  }
+}
+
+}  // namespace
+}  // namespace wfsim
