@@ -76,7 +76,8 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
     char rate[32];
     std::snprintf(rate, sizeof rate, "%.1f", r.fps());
     std::cout << "wrote " << opt->out << ": " << r.frames << " frames in " << r.seconds << " s ("
-              << rate << " fps, rendering and encoding)\n";
+              << rate << " fps, rendering and "
+              << (render::isFrameFolder(out) ? "writing" : "encoding") << ")\n";
     return kExitOk;
   });
 }
