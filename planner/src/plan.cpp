@@ -144,7 +144,7 @@ StatValue parseScalar(const YAML::Node& node) {
 }  // namespace
 
 void writePlanYaml(std::ostream& out, const Plan& plan) {
-  out << "statistics:\n";
+  out << (plan.stats.items().empty() ? "statistics: {}\n" : "statistics:\n");
   writeStats(out, plan.stats, "  ");
   out << "schedule:\n";
   for (const AgentPlan& a : plan.schedule) {

@@ -56,8 +56,19 @@ void addDemoCommand(CLI::App& app, Registry& registry) {
     std::cout << "simulate: " << result.robotContacts << " robot-robot and " << result.wallContacts
               << " robot-wall contacts in Box2D, " << result.steps << " steps, "
               << result.realTimeFactor << "x real time -> " << (dir / "sim.yaml").string() << "\n";
-    return report.valid() && result.robotContacts + result.wallContacts == 0 ? kExitOk
-                                                                             : kExitConflict;
+    render::RenderOptions video;
+    video.progress = stderrIsTerminal();
+    // A still a quarter into the run, when the warehouse is busy.
+    const double stillAt = 0.25 * plan.stats.number("makespan");
+    render::renderStill(s, plan, &result, stillAt, video, dir / "demo.png");
+    const render::RenderSummary summary =
+        render::renderVideo(s, plan, &result, video, dir / "demo.mp4");
+    std::cout << "render:   " << summary.frames << " frames at " << video.width << "x"
+              << video.height << ", " << summary.fps() << " fps -> " << (dir / "demo.mp4").string()
+              << ", still at t = " << stillAt << " -> " << (dir / "demo.png").string() << "\n";
+    const int contacts = result.robotContacts + result.wallContacts;
+    std::cout << "contacts: " << contacts << "\n";
+    return report.valid() && contacts == 0 ? kExitOk : kExitConflict;
   });
 }
 
