@@ -21,7 +21,9 @@ TEST(BenchSweep, SmallSweepOfTheWorkingAlgorithmsIsSolvedAndValid) {
 
   const std::string out = (dir / "ci.csv").string();
   const auto r = runWfsim(
-      "bench --maps empty-64-64,warehouse-70x46 --agents 50 --seeds 1-2 --jobs 2 --algos " +
+      "bench --maps empty-64-64,warehouse-70x46 --agents 50 --seeds 1-2 --jobs 2 "
+      // Generous: sanitizer builds plan a hundred times slower; this checks results, not speed.
+      "--time-limit 600 --algos " +
       testing::joined(working) + " -o " + out);
   ASSERT_EQ(r.exitCode, 0) << r.out;
   const testing::Csv csv = testing::readCsv(out);
@@ -34,6 +36,7 @@ TEST(BenchSweep, SmallSweepOfTheWorkingAlgorithmsIsSolvedAndValid) {
     EXPECT_EQ(row.at("conflicts"), "0") << key;
     EXPECT_EQ(row.at("errors"), "0") << key;
     EXPECT_EQ(row.at("time_limit_hit"), "false") << key;
+    if (row.at("solved") != "true") continue;
     // Any-angle plans may beat the 4-connected bounds, so only check the ratios' arithmetic.
     const double flowtime = std::stod(row.at("flowtime"));
     const double lb = std::stod(row.at("lb_flowtime"));

@@ -51,6 +51,10 @@ fs::path defaultMapDir() {
 }
 
 // A --maps item is a name in the map folder ("warehouse-70x46") or a path to a .map file.
+bool isMapPath(const std::string& item) {
+  return item.find('/') != std::string::npos || fs::path(item).extension() == ".map";
+}
+
 std::map<std::string, bench::LoadedMap> loadMaps(const std::vector<std::string>& items,
                                                  const std::string& mapDir) {
   const fs::path dir = mapDir.empty() ? defaultMapDir() : fs::path(mapDir);
@@ -59,8 +63,7 @@ std::map<std::string, bench::LoadedMap> loadMaps(const std::vector<std::string>&
   }
   std::map<std::string, bench::LoadedMap> maps;
   for (const std::string& item : items) {
-    const bool isPath = item.find('/') != std::string::npos || fs::path(item).extension() == ".map";
-    const fs::path file = isPath ? fs::path(item) : dir / (item + ".map");
+    const fs::path file = isMapPath(item) ? fs::path(item) : dir / (item + ".map");
     if (!fs::is_regular_file(file)) {
       throw InputError("--maps", "no map '" + item + "' (looked for " + file.string() + ")");
     }
@@ -68,8 +71,9 @@ std::map<std::string, bench::LoadedMap> loadMaps(const std::vector<std::string>&
     m.name = file.stem().string();
     m.file = file.filename().string();
     m.map = loadMovingAiMap(file);
-    if (!maps.emplace(m.name, std::move(m)).second) {
-      throw InputError("--maps", "two maps are named '" + file.stem().string() + "'");
+    const std::string name = m.name;
+    if (!maps.emplace(name, std::move(m)).second) {
+      throw InputError("--maps", "two maps are named '" + name + "'");
     }
   }
   return maps;
@@ -78,8 +82,7 @@ std::map<std::string, bench::LoadedMap> loadMaps(const std::vector<std::string>&
 bench::Sweep parseSweep(const BenchOptions& opt) {
   bench::Sweep sweep;
   for (const std::string& item : bench::parseNameList(opt.maps, "--maps")) {
-    const bool isPath = item.find('/') != std::string::npos || fs::path(item).extension() == ".map";
-    sweep.maps.push_back(isPath ? fs::path(item).stem().string() : item);
+    sweep.maps.push_back(isMapPath(item) ? fs::path(item).stem().string() : item);
   }
   sweep.layout = opt.layout;
   for (std::uint64_t n : bench::parseNumberList(opt.agents, "--agents")) {
