@@ -70,7 +70,7 @@ TEST(Ecbs, SwapInACorridorWithAPocketIsOptimal) {
 // bound is below the optimum.
 TEST(Ecbs, MatchesJointStateOptimumOnTinyInstances) {
   Rng rng(515);
-  const int trials = testing::sanitized() ? 30 : 60;
+  const int trials = 60;
   int nontrivial = 0;
   for (int trial = 0; trial < trials; ++trial) {
     const int agents = 2 + static_cast<int>(rng.below(2));
