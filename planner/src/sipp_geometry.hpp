@@ -49,6 +49,8 @@ class IntervalQueries {
 
  private:
   std::vector<Interval> scratch_;
+  std::vector<std::uint32_t> seen_;  // by index entry: the query that last examined it
+  std::uint32_t stamp_ = 0;
 };
 
 // The safe intervals of every cell for discs of one radius, brought up to date as each trajectory
