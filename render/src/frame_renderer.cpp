@@ -202,8 +202,12 @@ struct FrameRenderer::Impl {
       if (r.waiting && !r.inContact) discs->disc(sprites, c, radius + 0.5 + ring, kWaitColor);
       Rgba fill = r.inContact ? kContactColor : colors[i];
       if (r.finished && !r.inContact) fill = mix(fill, kFreeColor, 0.45);
-      discs->disc(sprites, c, radius, kOutlineColor);
-      discs->disc(sprites, c, radius - rim, fill);
+      if (radius > 2.0 * rim) {
+        discs->disc(sprites, c, radius, kOutlineColor);
+        discs->disc(sprites, c, radius - rim, fill);
+      } else {
+        discs->disc(sprites, c, radius, fill);  // a few pixels across: colour only, no rim
+      }
       touch(c, radius + ring + 2.0);
     }
     sprites.draw(discs->texture());

@@ -142,3 +142,23 @@ TEST_F(Still, BadInputIsRefused) {
 
 }  // namespace
 }  // namespace wfsim::render
+
+namespace wfsim::render {
+namespace {
+
+TEST(StillLarge, AMapBiggerThanTheFrameStillFitsWithSubPixelRobots) {
+  Scenario s;
+  s.map = GridMap(600, 400);
+  s.agents.push_back({"a", {10, 10}, {590, 390}});
+  s.agents.push_back({"b", {590, 10}, {10, 390}});
+  const Plan p = testing::straightLinePlan(s);
+  FrameRenderer r(s, p, nullptr, 320, 240);
+  EXPECT_LT(r.view().scale, 1.0);
+  const Image img = r.renderImage(100.0);
+  EXPECT_PRED3(near, pixelAt(img, r.view(), Vec2(300, 390)), kFreeColor, 0);
+  // Robot a's start: a cell under a pixel, so start colour and path line blend there.
+  EXPECT_FALSE(near(pixelAt(img, r.view(), Vec2(10, 10)), kFreeColor, 10));
+}
+
+}  // namespace
+}  // namespace wfsim::render
