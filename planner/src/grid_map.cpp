@@ -1,12 +1,19 @@
 #include "wfsim/grid_map.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "wfsim/errors.hpp"
 
 namespace wfsim {
+
+std::string toString(Cell c) {
+  char text[32];
+  std::snprintf(text, sizeof text, "(%d, %d)", c.x, c.y);  // not operator+: GCC 12 -Wrestrict
+  return text;
+}
 
 int GridMap::freeCellCount() const {
   return static_cast<int>(std::count(blocked_.begin(), blocked_.end(), 0));

@@ -14,10 +14,6 @@ namespace wfsim {
 
 namespace {
 
-std::string cellText(Cell c) {
-  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
-}
-
 struct EgocentricPaths {
   std::vector<std::vector<Cell>> paths;  // by scenario index
   std::string failure;                   // empty when every agent has a path
@@ -38,8 +34,8 @@ EgocentricPaths egocentricPaths(const Scenario& s, bool anyAngle, const Deadline
     mask[s.map.index(a.goal)] = 1;
     if (path.empty()) {
       const WellFormedReport wfi = checkWellFormed(s);
-      out.failure = "agent '" + a.name + "' has no path from " + cellText(a.start) + " to " +
-                    cellText(a.goal) + " that avoids the other agents' endpoints" +
+      out.failure = "agent '" + a.name + "' has no path from " + toString(a.start) + " to " +
+                    toString(a.goal) + " that avoids the other agents' endpoints" +
                     (wfi.wellFormed ? "" : " (not well-formed: " + wfi.problem + ")");
       return out;
     }
@@ -127,7 +123,7 @@ class WaitAdjuster {
         // The goal: the agent rests there forever, so it must arrive in the last, endless interval.
         if (arrivedIn >= 0 && std::isinf(safe[arrivedIn].hi)) break;
         if (safe.empty() || !std::isinf(safe.back().hi) || !shiftBack(k, safe.back())) {
-          failure = "agent '" + agent.name + "' can never rest at its goal " + cellText(path[m]);
+          failure = "agent '" + agent.name + "' can never rest at its goal " + toString(path[m]);
           return false;
         }
         continue;
@@ -143,8 +139,8 @@ class WaitAdjuster {
         const auto freeAt = earliestDeparture(index_, centerOf(path[k]), centerOf(path[k + 1]),
                                               duration[k], agent.radius, leave, horizon_);
         if (!freeAt) {
-          failure = "agent '" + agent.name + "': the move " + cellText(path[k]) + " -> " +
-                    cellText(path[k + 1]) + " is blocked forever";
+          failure = "agent '" + agent.name + "': the move " + toString(path[k]) + " -> " +
+                    toString(path[k + 1]) + " is blocked forever";
           return false;
         }
         const long long next = static_cast<long long>(std::ceil((*freeAt - base) / delta_ - 1e-9));
@@ -175,7 +171,7 @@ class WaitAdjuster {
       }
       if (target < 0 || !shiftBack(k, safe[target])) {
         failure = "agent '" + agent.name + "': backward shift ran past the start at " +
-                  cellText(path[0]) + " (the start is not safe to wait at)";
+                  toString(path[0]) + " (the start is not safe to wait at)";
         return false;
       }
     }
@@ -272,7 +268,11 @@ class NaivePlanner : public Planner {
     const Deadline deadline(options.timeLimit);
     const std::vector<int> order = priorityOrder(scenario, options);
     const EgocentricPaths ego = egocentricPaths(scenario, false, deadline);
-    if (!ego.failure.empty()) return failedPlan(scenario, name(), deadline.elapsed(), ego.failure);
+    if (!ego.failure.empty()) {
+      Plan failed = failedPlan(scenario, name(), deadline.elapsed(), ego.failure);
+      failed.stats.set("time_limit_hit", deadline.passed());
+      return failed;
+    }
     Plan plan;
     plan.schedule.resize(scenario.agents.size());
     double clock = 0.0;

@@ -51,10 +51,6 @@ double positive(const std::string& file, const YAML::Node& node, const std::stri
   return v;
 }
 
-std::string cellText(Cell c) {
-  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
-}
-
 }  // namespace
 
 Scenario loadScenarioYaml(const std::filesystem::path& path) {
@@ -191,18 +187,18 @@ void checkScenario(const Scenario& s, const std::string& where) {
     const std::string who = "agent '" + a.name + "'";
     for (const auto& [cell, what] : {std::pair{a.start, "start"}, std::pair{a.goal, "goal"}}) {
       if (!s.map.inBounds(cell))
-        throw InputError(where, who + " " + what + " " + cellText(cell) + " is out of bounds");
+        throw InputError(where, who + " " + what + " " + toString(cell) + " is out of bounds");
       if (s.map.blocked(cell))
-        throw InputError(where, who + " " + what + " " + cellText(cell) + " is on a blocked cell");
+        throw InputError(where, who + " " + what + " " + toString(cell) + " is on a blocked cell");
     }
     if (!(a.radius > 0.0) || !(a.speed > 0.0))
       throw InputError(where, who + " needs a positive radius and speed");
     if (!starts.emplace(a.start, static_cast<int>(i)).second) {
-      throw InputError(where, who + " start " + cellText(a.start) + " duplicates agent '" +
+      throw InputError(where, who + " start " + toString(a.start) + " duplicates agent '" +
                                   s.agents[starts[a.start]].name + "'");
     }
     if (!goals.emplace(a.goal, static_cast<int>(i)).second) {
-      throw InputError(where, who + " goal " + cellText(a.goal) + " duplicates agent '" +
+      throw InputError(where, who + " goal " + toString(a.goal) + " duplicates agent '" +
                                   s.agents[goals[a.goal]].name + "'");
     }
   }

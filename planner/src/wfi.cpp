@@ -13,10 +13,6 @@ namespace {
 constexpr int kDx[4] = {1, -1, 0, 0};
 constexpr int kDy[4] = {0, 0, 1, -1};
 
-std::string cellText(Cell c) {
-  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
-}
-
 // Labels the components of the free grid minus the endpoints; -1 for blocked cells and endpoints.
 int labelComponents(const GridMap& map, const std::vector<std::uint8_t>& endpoint,
                     std::vector<int>& label) {
@@ -54,8 +50,8 @@ WellFormedReport checkWellFormed(const Scenario& s) {
   for (const Agent& a : s.agents) {
     endpoint[map.index(a.start)] = 1;
     endpoint[map.index(a.goal)] = 1;
-    owner.emplace(map.index(a.start), "start " + cellText(a.start) + " of agent '" + a.name + "'");
-    owner.emplace(map.index(a.goal), "goal " + cellText(a.goal) + " of agent '" + a.name + "'");
+    owner.emplace(map.index(a.start), "start " + toString(a.start) + " of agent '" + a.name + "'");
+    owner.emplace(map.index(a.goal), "goal " + toString(a.goal) + " of agent '" + a.name + "'");
   }
   std::vector<int> label;
   labelComponents(map, endpoint, label);

@@ -23,6 +23,9 @@ inline Vec2 centerOf(Cell c) {
   return Vec2(c.x, c.y);
 }
 
+// "(x, y)", as every message names a cell.
+std::string toString(Cell c);
+
 class GridMap {
  public:
   GridMap() = default;
