@@ -10,10 +10,17 @@ namespace wfsim {
 
 namespace {
 
-// Distance from segment a-b to the axis-aligned square of half-size 0.5 around centre c.
 double segmentSquareDistance(const Vec2& a, const Vec2& b, const Vec2& c) {
-  const Vec2 lo = c.array() - 0.5, hi = c.array() + 0.5;
-  // Liang-Barsky clip: does the segment enter the square?
+  return segmentBoxDistance(a, b, c.array() - 0.5, c.array() + 0.5);
+}
+
+constexpr int kDx[4] = {1, -1, 0, 0};
+constexpr int kDy[4] = {0, 0, 1, -1};
+
+}  // namespace
+
+double segmentBoxDistance(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi) {
+  // Liang-Barsky clip: does the segment enter the box?
   double t0 = 0.0, t1 = 1.0;
   const Vec2 d = b - a;
   bool hits = true;
@@ -30,24 +37,20 @@ double segmentSquareDistance(const Vec2& a, const Vec2& b, const Vec2& c) {
     }
   }
   if (hits) return 0.0;
-  auto pointSquare = [&](const Vec2& p) { return (p - p.cwiseMax(lo).cwiseMin(hi)).norm(); };
+  // Apart, the nearest points are an endpoint of one and a point of the other.
+  auto pointBox = [&](const Vec2& p) { return (p - p.cwiseMax(lo).cwiseMin(hi)).norm(); };
   auto pointSegment = [&](const Vec2& p) {
     const double len2 = d.squaredNorm();
     const double s = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
     return (a + d * s - p).norm();
   };
-  double best = std::min(pointSquare(a), pointSquare(b));
+  double best = std::min(pointBox(a), pointBox(b));
   for (const Vec2& corner :
        {Vec2(lo.x(), lo.y()), Vec2(lo.x(), hi.y()), Vec2(hi.x(), lo.y()), Vec2(hi.x(), hi.y())}) {
     best = std::min(best, pointSegment(corner));
   }
   return best;
 }
-
-constexpr int kDx[4] = {1, -1, 0, 0};
-constexpr int kDy[4] = {0, 0, 1, -1};
-
-}  // namespace
 
 double segmentCellDistance(const Vec2& a, const Vec2& b, Cell c) {
   return segmentSquareDistance(a, b, centerOf(c));

@@ -1,5 +1,7 @@
 #include "wfsim/sim/wall_boxes.hpp"
 
+#include "wfsim/grid_search.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -43,36 +45,7 @@ std::vector<WallBox> wallBoxes(const GridMap& map) {
 }
 
 double segmentBoxDistance(const Vec2& a, const Vec2& b, const WallBox& box) {
-  const Vec2 lo = box.minCorner(), hi = box.maxCorner();
-  // Liang-Barsky clip: does the segment enter the box?
-  const Vec2 d = b - a;
-  double t0 = 0.0, t1 = 1.0;
-  bool hits = true;
-  for (int axis = 0; axis < 2 && hits; ++axis) {
-    if (d[axis] == 0.0) {
-      hits = a[axis] >= lo[axis] && a[axis] <= hi[axis];
-      continue;
-    }
-    double ta = (lo[axis] - a[axis]) / d[axis];
-    double tb = (hi[axis] - a[axis]) / d[axis];
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-    hits = t0 <= t1;
-  }
-  if (hits) return 0.0;
-  auto pointBox = [&](const Vec2& p) { return (p - p.cwiseMax(lo).cwiseMin(hi)).norm(); };
-  auto pointSegment = [&](const Vec2& p) {
-    const double len2 = d.squaredNorm();
-    const double s = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-    return (a + d * s - p).norm();
-  };
-  double best = std::min(pointBox(a), pointBox(b));
-  for (const Vec2& corner :
-       {Vec2(lo.x(), lo.y()), Vec2(lo.x(), hi.y()), Vec2(hi.x(), lo.y()), Vec2(hi.x(), hi.y())}) {
-    best = std::min(best, pointSegment(corner));
-  }
-  return best;
+  return wfsim::segmentBoxDistance(a, b, box.minCorner(), box.maxCorner());
 }
 
 Cell nearestCell(const WallBox& box, const Vec2& p) {

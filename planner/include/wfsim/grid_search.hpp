@@ -22,6 +22,9 @@ WallPenetration wallPenetration(const GridMap& map, const Vec2& a, const Vec2& b
 bool discLineOfSight(const GridMap& map, const Vec2& a, const Vec2& b, double r,
                      const std::vector<std::uint8_t>* extraBlocked);
 
+// Distance from the segment a-b to the axis-aligned box [lo, hi]; 0 when they meet.
+double segmentBoxDistance(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi);
+
 // Distance from the segment a-b to the unit square of cell c.
 double segmentCellDistance(const Vec2& a, const Vec2& b, Cell c);
 
