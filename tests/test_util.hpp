@@ -18,12 +18,10 @@ struct CliResult {
   std::string out;  // standard output and standard error together
 };
 
-// Runs `wfsim ARGS` in folder `cwd` (the current one when empty).
-inline CliResult runWfsim(const std::string& args, const std::string& cwd = "") {
-  const std::string cmd = (cwd.empty() ? "" : "cd '" + cwd + "' && ") + std::string(WFSIM_BINARY) +
-                          " " + args + " 2>&1";
+// Runs a shell command; its standard output and error together, and its exit code.
+inline CliResult runCommand(const std::string& command) {
   CliResult r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
   if (!pipe) return r;
   std::array<char, 4096> buf{};
   std::size_t n;
@@ -31,6 +29,12 @@ inline CliResult runWfsim(const std::string& args, const std::string& cwd = "") 
   const int status = ::pclose(pipe);
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// Runs `wfsim ARGS` in folder `cwd` (the current one when empty).
+inline CliResult runWfsim(const std::string& args, const std::string& cwd = "") {
+  return runCommand((cwd.empty() ? "" : "cd '" + cwd + "' && ") + std::string(WFSIM_BINARY) + " " +
+                    args);
 }
 
 inline std::filesystem::path sourceDir() {

@@ -10,18 +10,8 @@ namespace {
 
 // Runs tools/plot with Debian's Python; standard output and error together.
 testing::CliResult runPlot(const std::string& args) {
-  const std::string cmd = "/usr/bin/python3 '" +
-                          (testing::sourceDir() / "tools" / "plot").string() + "' " + args +
-                          " 2>&1";
-  testing::CliResult r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(pipe);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return testing::runCommand("/usr/bin/python3 '" +
+                             (testing::sourceDir() / "tools" / "plot").string() + "' " + args);
 }
 
 bool havePython() {

@@ -25,18 +25,10 @@ class RenderCli : public ::testing::Test {
   }
   // Like testing::runWfsim, with PATH replaced for the child.
   testing::CliResult runWithPath(const std::string& path, const std::string& args) const {
-    const std::string cmd = "cd '" + dir.path().string() + "' && PATH='" + path + "' " +
-                            std::string(WFSIM_BINARY) + " " + args + " 2>&1";
-    testing::CliResult r;
-    FILE* pipe = ::popen(cmd.c_str(), "r");
-    if (!pipe) return r;
-    char buf[4096];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-    const int status = ::pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return testing::runCommand("cd '" + dir.path().string() + "' && PATH='" + path + "' " +
+                               std::string(WFSIM_BINARY) + " " + args);
   }
+
   testing::TempDir dir;
 };
 
