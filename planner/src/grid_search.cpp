@@ -39,11 +39,7 @@ double segmentBoxDistance(const Vec2& a, const Vec2& b, const Vec2& lo, const Ve
   if (hits) return 0.0;
   // Apart, the nearest points are an endpoint of one and a point of the other.
   auto pointBox = [&](const Vec2& p) { return (p - p.cwiseMax(lo).cwiseMin(hi)).norm(); };
-  auto pointSegment = [&](const Vec2& p) {
-    const double len2 = d.squaredNorm();
-    const double s = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-    return (a + d * s - p).norm();
-  };
+  auto pointSegment = [&](const Vec2& p) { return std::sqrt(pointSegmentDistance2(p, a, b)); };
   double best = std::min(pointBox(a), pointBox(b));
   for (const Vec2& corner :
        {Vec2(lo.x(), lo.y()), Vec2(lo.x(), hi.y()), Vec2(hi.x(), lo.y()), Vec2(hi.x(), hi.y())}) {

@@ -37,10 +37,10 @@ const std::vector<Interval>* MotionIndex::unsafeAtCentre(Cell cell, double r) co
   // A disc of radius < 0.5 at the centre stays inside its cell, so every piece that can reach it
   // is filed in this cell's bucket.
   const int c = cell.y * width_ + cell.x;
-  const std::vector<int>& bucket = buckets_[c];
+  const std::vector<Filed>& bucket = buckets_[c];
   const Vec2 p = centerOf(cell);
   for (std::size_t k = folded_[c]; k < bucket.size(); ++k) {
-    const Entry& e = entries_[bucket[k]];
+    const Entry& e = entries_[bucket[k].id];
     const Interval iv = forbiddenDepartures(p, p, 0.0, r, e.motion, e.radius);
     if (!iv.empty()) insertMerged(unsafe_[c], iv);
   }
@@ -65,7 +65,9 @@ void MotionIndex::add(int agent, const Trajectory& trajectory, double radius) {
     const Vec2 lo = m.p0.cwiseMin(end).array() - radius;
     const Vec2 hi = m.p0.cwiseMax(end).array() + radius;
     for (int y = clampY(lo.y()); y <= clampY(hi.y()); ++y) {
-      for (int x = clampX(lo.x()); x <= clampX(hi.x()); ++x) buckets_[y * width_ + x].push_back(id);
+      for (int x = clampX(lo.x()); x <= clampX(hi.x()); ++x) {
+        buckets_[y * width_ + x].push_back({m.t0, m.t1, id});
+      }
     }
   }
 }

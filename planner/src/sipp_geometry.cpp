@@ -13,13 +13,6 @@ int cellOf(double v) {
   return static_cast<int>(std::floor(v + 0.5));
 }
 
-double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double len2 = d.squaredNorm();
-  const double s = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (a + d * s - p).norm();
-}
-
 bool byLo(const Interval& x, const Interval& y) {
   return x.lo < y.lo;
 }
@@ -71,7 +64,8 @@ bool ReservedDiscs::overlaps(const Vec2& a, const Vec2& b, double r) const {
     for (int x = x0; x <= x1; ++x) {
       const double rc = radius_[y * width_ + x];
       if (rc <= 0.0) continue;
-      if (pointSegmentDistance(Vec2(x, y), a, b) < r + rc - kPlanningTolerance) return true;
+      const double reachHere = r + rc - kPlanningTolerance;
+      if (pointSegmentDistance2(Vec2(x, y), a, b) < reachHere * reachHere) return true;
     }
   }
   return false;
@@ -100,26 +94,29 @@ std::optional<double> IntervalQueries::earliestDeparture(const MotionIndex& inde
   // Departures up to `until` depend only on the pieces active before until + duration, so look
   // at a growing window of time rather than at every later piece filed near the move.
   double t = earliest;
-  double window = 2.0 + duration;
+  double window = 2.0;
+  // A long move's bounding box is mostly far from it: query unit-length stretches instead, each
+  // over the times the disc can be on it (stretch k is crossed during [t0 + k L, t0 + (k+1) L]
+  // for departures t0 in [t, until]), each entry examined once.
+  const int stretches = std::max(1, static_cast<int>(std::ceil((b - a).norm())));
+  const double leg = duration / stretches;
   for (;;) {
     const double until = std::min(latest, t + window);
     scratch_.clear();
     if (seen_.size() < index.entries().size()) seen_.resize(index.entries().size(), 0);
     ++stamp_;
-    // A long move's bounding box is mostly far from it: query unit-length stretches instead,
-    // each entry examined once.
-    const int stretches = std::max(1, static_cast<int>(std::ceil((b - a).norm())));
     for (int k = 0; k < stretches; ++k) {
       const Vec2 p = a + (b - a) * (static_cast<double>(k) / stretches);
       const Vec2 q = a + (b - a) * (static_cast<double>(k + 1) / stretches);
       const Vec2 boxLo = p.cwiseMin(q).array() - r, boxHi = p.cwiseMax(q).array() + r;
-      index.forEachNear(boxLo, boxHi, t, until + duration, [&](const MotionIndex::Entry& e) {
-        const std::size_t id = static_cast<std::size_t>(&e - index.entries().data());
-        if (seen_[id] == stamp_) return;
-        seen_[id] = stamp_;
-        const Interval iv = forbiddenDepartures(a, b, duration, r, e.motion, e.radius);
-        if (!iv.empty() && iv.hi > t) scratch_.push_back(iv);
-      });
+      index.forEachNear(
+          boxLo, boxHi, t + k * leg, until + (k + 1) * leg, [&](const MotionIndex::Entry& e) {
+            const std::size_t id = static_cast<std::size_t>(&e - index.entries().data());
+            if (seen_[id] == stamp_) return;
+            seen_[id] = stamp_;
+            const Interval iv = forbiddenDepartures(a, b, duration, r, e.motion, e.radius);
+            if (!iv.empty() && iv.hi > t) scratch_.push_back(iv);
+          });
     }
     std::sort(scratch_.begin(), scratch_.end(), byLo);
     for (const Interval& iv : scratch_) {

@@ -109,43 +109,69 @@ void SippSearch::grow(int states) {
   closed_.resize(states, 0);
 }
 
-void SippSearch::push(int state, double g, double h) {
-  open_.push_back({g + h, g, state});
+void SippSearch::push(const OpenNode& node) {
+  open_.push_back(node);
   std::push_heap(open_.begin(), open_.end(), later);
 }
 
 bool SippSearch::later(const OpenNode& x, const OpenNode& y) {
-  // Min-heap on f; ties towards larger g, then smaller id, for determinism.
+  // Min-heap on f; ties towards larger g, exact before estimated, then smaller ids, for
+  // determinism.
   if (x.f != y.f) return x.f > y.f;
   if (x.g != y.g) return x.g < y.g;
-  return x.state > y.state;
+  if (x.exact != y.exact) return y.exact;
+  if (x.state != y.state) return x.state > y.state;
+  return x.from > y.from;
 }
 
+namespace {
+
+// The departures from `here` that rest there safely and arrive while `there` is safe.
+struct DepartureWindow {
+  double earliest;
+  double latest;
+};
+
+DepartureWindow departureWindow(double gFrom, const Interval& here, const Interval& there,
+                                double duration) {
+  return {std::max(gFrom, there.lo - duration), std::min(here.hi, there.hi - duration)};
+}
+
+}  // namespace
+
 void SippSearch::relax(SafeIntervalSpace& space, int from, int to) {
-  const int fromCell = space.cellOf(from);
   const Interval here = space.interval(from);
-  const double gFrom = g_[from];
   const double duration =
-      (centerOf(map_.cellAt(to)) - centerOf(map_.cellAt(fromCell))).norm() / space.speed();
+      (centerOf(map_.cellAt(to)) - centerOf(map_.cellAt(space.cellOf(from)))).norm() /
+      space.speed();
   const auto [first, last] = space.intervalsOf(to);
   grow(space.stateCount());
+  const double h = heuristic(to);
   for (int j = first; j < last; ++j) {
     const Interval there = space.interval(j);
     if (there.lo - duration > here.hi) break;  // sorted: the later ones start later still
     if (closed_[j]) continue;
-    // Depart while resting safely here, arrive while the target is safe.
-    const double earliest = std::max(gFrom, there.lo - duration);
-    const double latest = std::min(here.hi, there.hi - duration);
-    if (earliest > latest || earliest + duration >= g_[j]) continue;
-    const auto departure = space.earliestDeparture(fromCell, to, duration, earliest, latest);
-    if (!departure) continue;
-    const double arrival = *departure + duration;
-    if (arrival >= g_[j]) continue;
-    g_[j] = arrival;
-    depart_[j] = *departure;
-    parent_[j] = from;
-    push(j, arrival, heuristic(to));
+    const DepartureWindow w = departureWindow(g_[from], here, there, duration);
+    const double arrival = w.earliest + duration;
+    if (w.earliest > w.latest || arrival >= g_[j]) continue;
+    push({arrival + h, arrival, j, from, false});
   }
+}
+
+bool SippSearch::evaluate(SafeIntervalSpace& space, const OpenNode& node) {
+  const int fromCell = space.cellOf(node.from), toCell = space.cellOf(node.state);
+  const double duration =
+      (centerOf(map_.cellAt(toCell)) - centerOf(map_.cellAt(fromCell))).norm() / space.speed();
+  const DepartureWindow w = departureWindow(g_[node.from], space.interval(node.from),
+                                            space.interval(node.state), duration);
+  const auto departure = space.earliestDeparture(fromCell, toCell, duration, w.earliest, w.latest);
+  if (!departure) return false;
+  const double arrival = *departure + duration;
+  if (arrival >= g_[node.state]) return false;
+  g_[node.state] = arrival;
+  depart_[node.state] = *departure;
+  parent_[node.state] = node.from;
+  return true;
 }
 
 SearchResult SippSearch::run(SafeIntervalSpace& space, Cell start, Cell goal,
@@ -171,14 +197,26 @@ SearchResult SippSearch::run(SafeIntervalSpace& space, Cell start, Cell goal,
   if (s0 == s1 || space.interval(s0).lo > 0.0) return finish(SearchResult::Status::kNoPath);
   grow(space.stateCount());
   g_[s0] = 0.0;
-  push(s0, 0.0, heuristic(startCell));
+  push({heuristic(startCell), 0.0, s0, -1, true});
   int found = -1;
   while (!open_.empty()) {
     std::pop_heap(open_.begin(), open_.end(), later);
-    const OpenNode node = open_.back();
+    OpenNode node = open_.back();
     open_.pop_back();
     const int s = node.state;
-    if (closed_[s] || node.g > g_[s]) continue;
+    if (closed_[s]) continue;
+    if (!node.exact) {
+      if (!evaluate(space, node)) continue;
+      node.exact = true;
+      // Delayed by the query: back in the queue under its true key.
+      if (g_[s] > node.g) {
+        node.f += g_[s] - node.g;
+        node.g = g_[s];
+        push(node);
+        continue;
+      }
+    }
+    if (node.g > g_[s]) continue;
     closed_[s] = 1;
     ++result.expansions;
     if (result.expansions % kDeadlineStride == 0 && deadline.passed()) {

@@ -73,6 +73,11 @@ struct SearchResult {
 // A* over (cell, safe interval) states. c-sipp moves between 4-neighbours; any-angle adds
 // Theta*-style moves from a state's parent to the neighbour, when the disc sees it. Buffers are
 // reused from one agent to the next.
+//
+// Moves are evaluated lazily: a successor enters the open list keyed by the earliest arrival the
+// intervals allow, and the costly earliest-departure query runs only when that entry is popped
+// (re-queued when the query delays it). The keys are lower bounds, so the search stays optimal,
+// and most successors are never queried at all.
 class SippSearch {
  public:
   SippSearch(const GridMap& map, bool anyAngle);
@@ -82,14 +87,18 @@ class SippSearch {
  private:
   struct OpenNode {
     double f;
-    double g;
+    double g;  // arrival: a lower bound until evaluated, then exact
     int state;
+    int from;  // the state the move departs from
+    bool exact;
   };
   void computeDistances(int goal);
   double heuristic(int cell) const;
   void grow(int states);
   void relax(SafeIntervalSpace& space, int from, int to);
-  void push(int state, double g, double h);
+  // The move's exact arrival, recorded in g_/depart_/parent_ when it improves on them.
+  bool evaluate(SafeIntervalSpace& space, const OpenNode& node);
+  void push(const OpenNode& node);
   static bool later(const OpenNode& x, const OpenNode& y);
 
   const GridMap& map_;
@@ -98,7 +107,7 @@ class SippSearch {
   int goal_ = -1;
   std::vector<int> distance_;  // 4-connected steps to the goal, -1 when unreachable
   std::vector<int> queue_;
-  std::vector<double> g_;       // earliest arrival, by state
+  std::vector<double> g_;       // best exact arrival found, by state
   std::vector<double> depart_;  // departure from the parent's cell, by state
   std::vector<int> parent_;     // by state
   std::vector<std::uint8_t> closed_;

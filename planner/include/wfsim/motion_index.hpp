@@ -39,12 +39,11 @@ class MotionIndex {
     ++stamp_;
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
-        for (int id : buckets_[y * width_ + x]) {
-          if (seen_[id] == stamp_) continue;
-          seen_[id] = stamp_;
-          const Entry& e = entries_[id];
-          if (e.motion.t1 < t0 || e.motion.t0 > t1) continue;
-          f(e);
+        for (const Filed& p : buckets_[y * width_ + x]) {
+          // The piece's times are kept beside its id so that the time test reads no entry.
+          if (p.t1 < t0 || p.t0 > t1 || seen_[p.id] == stamp_) continue;
+          seen_[p.id] = stamp_;
+          f(entries_[p.id]);
         }
       }
     }
@@ -54,11 +53,17 @@ class MotionIndex {
   int clampX(double x) const;
   int clampY(double y) const;
 
+  struct Filed {
+    double t0;
+    double t1;
+    int id;
+  };
+
   int width_;
   int height_;
   double maxRadius_ = 0.0;
   std::vector<Entry> entries_;
-  std::vector<std::vector<int>> buckets_;
+  std::vector<std::vector<Filed>> buckets_;  // by cell
   // Query de-duplication scratch; the index belongs to one planning run, never shared by threads.
   mutable std::vector<std::uint32_t> seen_;
   mutable std::uint32_t stamp_ = 0;
