@@ -164,7 +164,9 @@ bool SippSearch::evaluate(SafeIntervalSpace& space, const OpenNode& node) {
       (centerOf(map_.cellAt(toCell)) - centerOf(map_.cellAt(fromCell))).norm() / space.speed();
   const DepartureWindow w = departureWindow(g_[node.from], space.interval(node.from),
                                             space.interval(node.state), duration);
-  const auto departure = space.earliestDeparture(fromCell, toCell, duration, w.earliest, w.latest);
+  // Only an arrival before the best one known is of use.
+  const double latest = std::min(w.latest, g_[node.state] - duration);
+  const auto departure = space.earliestDeparture(fromCell, toCell, duration, w.earliest, latest);
   if (!departure) return false;
   const double arrival = *departure + duration;
   if (arrival >= g_[node.state]) return false;
