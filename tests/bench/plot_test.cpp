@@ -79,6 +79,50 @@ TEST(Plot, DrawsTheFigureOfABenchCsv) {
   EXPECT_EQ(bytes.substr(1, 3), "PNG");
 }
 
+std::string withAlgorithm(std::string line, const std::string& algorithm) {
+  return line.replace(line.find("c-repair"), 8, algorithm);
+}
+
+// Runtime ratios pair the runs of the same instance: seed 1 gives 4, seed 2 gives 2, seed 3 is
+// unsolved by one of them and left out; the median of 4 and 2 is 3.
+TEST(Plot, RatiosPairTheRunsOfEachInstance) {
+  if (!havePython()) GTEST_SKIP() << "no /usr/bin/python3";
+  testing::TempDir dir;
+  testing::writeText(dir / "r.csv", std::string(kHeader) + row(1, true, 0.001, 1, 1) +
+                                        row(2, true, 0.004, 1, 1) + row(3, true, 0.001, 1, 1) +
+                                        withAlgorithm(row(1, true, 0.004, 1, 1), "aa-sipp") +
+                                        withAlgorithm(row(2, true, 0.008, 1, 1), "aa-sipp") +
+                                        withAlgorithm(row(3, false, 30, 0, 0), "aa-sipp"));
+  const auto r = runPlot((dir / "r.csv").string() + " --ratio aa-sipp/c-repair");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("| m | 10 | 3.0x (2) |"), std::string::npos) << r.out;
+  for (const std::string& bad :
+       {std::string("--ratio aa-sipp"), std::string("--ratio ecbs/naive")}) {
+    const auto e = runPlot((dir / "r.csv").string() + " " + bad);
+    EXPECT_EQ(e.exitCode, 2) << bad << "\n" << e.out;
+  }
+}
+
+// A compressed CSV (how the repository keeps its sweep) gives the same table as the plain one;
+// a corrupt one is bad input.
+TEST(Plot, ReadsACompressedCsv) {
+  if (!havePython()) GTEST_SKIP() << "no /usr/bin/python3";
+  testing::TempDir dir;
+  testing::writeText(dir / "r.csv", std::string(kHeader) + row(1, true, 0.001, 1.1, 2.0) +
+                                        row(2, true, 0.003, 1.3, 3.0));
+  const std::string plain = (dir / "r.csv").string();
+  ASSERT_EQ(testing::runCommand("gzip -k '" + plain + "'").exitCode, 0);
+  const auto a = runPlot(plain + " --table");
+  const auto b = runPlot(plain + ".gz --table");
+  ASSERT_EQ(a.exitCode, 0) << a.out;
+  ASSERT_EQ(b.exitCode, 0) << b.out;
+  EXPECT_EQ(a.out, b.out);
+  testing::writeText(dir / "bad.csv.gz", "not gzip at all");
+  const auto c = runPlot((dir / "bad.csv.gz").string() + " --table");
+  EXPECT_EQ(c.exitCode, 2) << c.out;
+  EXPECT_EQ(std::count(c.out.begin(), c.out.end(), '\n'), 1) << c.out;
+}
+
 TEST(Plot, BadInputGivesOneLineAndExitTwo) {
   if (!havePython()) GTEST_SKIP() << "no /usr/bin/python3";
   testing::TempDir dir;

@@ -6,23 +6,16 @@
 #include <cmath>
 
 #include "../../planner/src/sipp_geometry.hpp"
+#include "random_motion.hpp"
 #include "wfsim/grid_search.hpp"
 #include "wfsim/rng.hpp"
 
 namespace wfsim {
 namespace {
 
-GridMap randomMap(Rng& rng, int w, int h, double density) {
-  GridMap map(w, h);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) map.setBlocked({x, y}, rng.uniform() < density);
-  }
-  return map;
-}
-
-Cell randomCell(Rng& rng, const GridMap& map) {
-  return {static_cast<int>(rng.below(map.width())), static_cast<int>(rng.below(map.height()))};
-}
+using testing::randomCell;
+using testing::randomMap;
+using testing::randomTrajectory;
 
 TEST(SippGeometry, FastLineOfSightDecidesLikeTheCore) {
   Rng rng(41);
@@ -84,27 +77,6 @@ TEST(SippGeometry, ReservedDiscsAgreeWithSampledDistances) {
     }
   }
   EXPECT_GT(hits, 100);
-}
-
-Trajectory randomTrajectory(Rng& rng, const GridMap& map) {
-  Trajectory tr;
-  Cell c = randomCell(rng, map);
-  double t = rng.uniform(0.0, 2.0);
-  tr.points.push_back({t, centerOf(c)});
-  for (int k = 0; k < 8; ++k) {
-    const int dir = static_cast<int>(rng.below(5));
-    if (dir == 4) {
-      t += rng.uniform(0.1, 2.0);  // a wait
-    } else {
-      const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
-      const Cell n{c.x + dx[dir], c.y + dy[dir]};
-      if (!map.inBounds(n)) continue;
-      c = n;
-      t += rng.uniform(1.0, 1.5);
-    }
-    tr.points.push_back({t, centerOf(c)});
-  }
-  return tr;
 }
 
 // Oracle: the deepest overlap of a straight timed move with the indexed pieces, each pair's
@@ -179,12 +151,6 @@ TEST(SippGeometry, DensifiedKeepsTheTimedPath) {
     EXPECT_LE((d.points[i].p - d.points[i - 1].p).norm(), 1.0 + 1e-12);
   }
 }
-
-}  // namespace
-}  // namespace wfsim
-
-namespace wfsim {
-namespace {
 
 TEST(SippGeometry, IncrementalTableEqualsSafeIntervalsFromTheIndex) {
   Rng rng(314);
