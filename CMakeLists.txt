@@ -17,7 +17,9 @@ if(WFSIM_WERROR)
   add_compile_options(-Werror)
 endif()
 if(WFSIM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # -O1 with line tables only: the second build of the CI run stays quick, traces still name lines.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+                      -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
