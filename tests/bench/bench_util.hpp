@@ -75,27 +75,6 @@ inline std::string deterministicPart(const CsvRow& r) {
   return text;
 }
 
-// Every algorithm that solves one small warehouse instance; the others are still stubs.
-inline std::vector<std::string> workingAlgorithms(const TempDir& dir,
-                                                  std::vector<std::string>* stubs = nullptr) {
-  const auto probe = dir / "probe.csv";
-  const auto r = runWfsim(
-      "bench --maps warehouse-70x46 --agents 20 --seeds 1 --algos "
-      "c-repair,aa-repair,c-sipp,aa-sipp,ecbs,naive -o " +
-      probe.string());
-  std::vector<std::string> working;
-  if (r.exitCode != 0) return working;
-  for (const CsvRow& row : readCsv(probe).rows) {
-    if (row.at("solved") == "true") {
-      working.push_back(row.at("algorithm"));
-    } else if (stubs) {
-      stubs->push_back(row.at("algorithm") + " (" + row.at("message") + ")");
-    }
-  }
-  std::filesystem::remove(probe);
-  return working;
-}
-
 inline std::string joined(const std::vector<std::string>& items, const std::string& sep = ",") {
   std::string text;
   for (const std::string& s : items) text += (text.empty() ? "" : sep) + s;

@@ -1,34 +1,29 @@
 #include <gtest/gtest.h>
 
-#include <iostream>
-
 #include "bench_util.hpp"
+#include "wfsim/planner.hpp"
 
 namespace wfsim {
 namespace {
 
 using testing::runWfsim;
 
-// The CI check of the issue: a small sweep (both maps, 50 agents, 2 seeds) of every algorithm
-// that works already; every row is solved and its plan valid.
-TEST(BenchSweep, SmallSweepOfTheWorkingAlgorithmsIsSolvedAndValid) {
+// The CI check of the issue: a small sweep (both maps, 50 agents, 2 seeds) of every registered
+// planner; every row is solved and its plan valid.
+TEST(BenchSweep, SmallSweepOfEveryPlannerIsSolvedAndValid) {
   testing::TempDir dir;
-  std::vector<std::string> stubs;
-  const std::vector<std::string> working = testing::workingAlgorithms(dir, &stubs);
-  std::cout << "[ bench    ] working: " << testing::joined(working, ", ")
-            << (stubs.empty() ? "" : "; not solving yet: " + testing::joined(stubs, ", ")) << "\n";
-  if (working.empty()) GTEST_SKIP() << "no planner solves an instance yet";
-
+  const std::vector<std::string> planners = plannerNames();
+  ASSERT_EQ(planners.size(), 6u) << testing::joined(planners);
   const std::string out = (dir / "ci.csv").string();
   const auto r = runWfsim(
       "bench --maps empty-64-64,warehouse-70x46 --agents 50 --seeds 1-2 --jobs 2 "
       // Generous: sanitizer builds plan a hundred times slower; this checks results, not speed.
       "--time-limit 600 --algos " +
-      testing::joined(working) + " -o " + out);
+      testing::joined(planners) + " -o " + out);
   ASSERT_EQ(r.exitCode, 0) << r.out;
   const testing::Csv csv = testing::readCsv(out);
   EXPECT_EQ(csv.malformed, 0);
-  ASSERT_EQ(csv.rows.size(), 2u * 2u * working.size());
+  ASSERT_EQ(csv.rows.size(), 2u * 2u * planners.size());
   for (const auto& row : csv.rows) {
     const std::string key = testing::runKey(row);
     EXPECT_EQ(row.at("solved"), "true") << key << ": " << row.at("message");
@@ -83,9 +78,7 @@ TEST(BenchSweep, UnsolvedRunsAreRowsWithTheirMessage) {
 // same flowtime as the sweep.
 TEST(BenchSweep, RowIsReproducibleWithGenerateAndPlan) {
   testing::TempDir dir;
-  const std::vector<std::string> working = testing::workingAlgorithms(dir);
-  if (working.empty()) GTEST_SKIP() << "no planner solves an instance yet";
-  const std::string algo = working.front();
+  const std::string algo = "aa-repair";
   const std::string out = (dir / "one.csv").string();
   ASSERT_EQ(
       runWfsim("bench --maps warehouse-70x46 --agents 15 --seeds 7 --algos " + algo + " -o " + out)
@@ -112,24 +105,18 @@ TEST(BenchSweep, RowIsReproducibleWithGenerateAndPlan) {
 // With --simulate every solved row carries Box2D contact counts, and a valid plan has none.
 TEST(BenchSweep, SimulateFillsTheContactColumns) {
   testing::TempDir dir;
-  std::vector<std::string> working = testing::workingAlgorithms(dir);
+  std::vector<std::string> planners = plannerNames();
   // The naive plan is long to execute; the others suffice here.
-  std::erase(working, "naive");
-  if (working.empty()) GTEST_SKIP() << "no planner solves an instance yet";
+  std::erase(planners, "naive");
   const std::string out = (dir / "sim.csv").string();
   const auto r = runWfsim("bench --simulate --maps empty-64-64 --agents 10 --seeds 1 --algos " +
-                          testing::joined(working) + " -o " + out);
+                          testing::joined(planners) + " -o " + out);
   ASSERT_EQ(r.exitCode, 0) << r.out;
   const testing::Csv csv = testing::readCsv(out);
-  ASSERT_EQ(csv.rows.size(), working.size());
+  ASSERT_EQ(csv.rows.size(), planners.size());
   for (const auto& row : csv.rows) {
     const std::string key = testing::runKey(row);
     ASSERT_EQ(row.at("solved"), "true") << key;
-    if (row.at("message").find("simulate:") != std::string::npos) {
-      std::cout << "[ bench    ] simulator not available: " << row.at("message") << "\n";
-      EXPECT_EQ(row.at("robot_contacts"), "") << key;
-      continue;
-    }
     EXPECT_EQ(row.at("robot_contacts"), "0") << key << ": " << row.at("message");
     EXPECT_EQ(row.at("wall_contacts"), "0") << key << ": " << row.at("message");
   }
