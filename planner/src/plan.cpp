@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -11,7 +10,7 @@
 
 #include "wfsim/errors.hpp"
 #include "wfsim/lower_bounds.hpp"
-#include "yaml_util.hpp"
+#include "wfsim/yaml_util.hpp"
 
 namespace wfsim {
 
@@ -78,16 +77,7 @@ void fillCommonStatistics(Plan& plan, const Scenario& scenario, const std::strin
 
 namespace {
 
-std::string formatNumber(double v) {
-  char buf[64];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);  // shortest exact round trip
-  if (ec != std::errc()) return "0";
-  std::string s(buf, end);
-  if (s == "inf") return ".inf";
-  if (s == "-inf") return "-.inf";
-  if (s == "nan") return ".nan";
-  return s;
-}
+using yamlutil::formatNumber;
 
 std::string quoteIfNeeded(const std::string& s) {
   const bool plain = !s.empty() && s.find_first_of(":#{}[],&*!|>'\"%@`\n") == std::string::npos &&

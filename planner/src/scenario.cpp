@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "wfsim/errors.hpp"
-#include "yaml_util.hpp"
+#include "wfsim/yaml_util.hpp"
 
 namespace wfsim {
 

@@ -1,30 +1,21 @@
-#include <yaml-cpp/yaml.h>
-
-#include <charconv>
-#include <cmath>
 #include <map>
 #include <sstream>
 
 #include "wfsim/errors.hpp"
 #include "wfsim/sim/simulator.hpp"
+#include "wfsim/yaml_util.hpp"
 
 namespace wfsim::sim {
 
 namespace {
 
-// Shortest text that reads back as the same double.
-std::string number(double v) {
-  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
-  if (std::isnan(v)) return ".nan";
-  char buf[64];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, end) : "0";
-}
+using yamlutil::formatNumber;
 
 void emitPoint(YAML::Emitter& out, double x, double y) {
-  out << YAML::Flow << YAML::BeginSeq << number(x) << number(y) << YAML::EndSeq;
+  out << YAML::Flow << YAML::BeginSeq << formatNumber(x) << formatNumber(y) << YAML::EndSeq;
 }
 
+// Fields of one mapping of a result file, through the project's typed YAML access.
 class Reader {
  public:
   Reader(const std::string& file, const Scenario& scenario) : file_(file) {
@@ -32,43 +23,26 @@ class Reader {
       agents_.emplace(scenario.agents[i].name, static_cast<int>(i));
   }
 
-  std::string where(const YAML::Node& node) const {
-    const YAML::Mark m = node.Mark();
-    return m.line < 0 ? file_ : file_ + ":" + std::to_string(m.line + 1);
-  }
+  std::string where(const YAML::Node& node) const { return yamlutil::where(file_, node); }
   YAML::Node require(const YAML::Node& map, const char* key) const {
-    if (!map.IsMap()) throw InputError(where(map), "expected a mapping");
-    YAML::Node n = map[key];
-    if (!n) throw InputError(where(map), std::string("missing key '") + key + "'");
-    return n;
+    return yamlutil::require(file_, map, key, "the result");
   }
-  template <class T>
-  T scalar(const YAML::Node& map, const char* key) const {
-    const YAML::Node n = require(map, key);
-    try {
-      if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "not a scalar");
-      return n.as<T>();
-    } catch (const YAML::Exception&) {
-      throw InputError(where(n), std::string("bad value for '") + key + "'");
-    }
+  std::string text(const YAML::Node& map, const char* key) const {
+    return yamlutil::text(file_, require(map, key), key);
   }
+  template <class T = int>
+  T integer(const YAML::Node& map, const char* key) const {
+    return yamlutil::integer<T>(file_, require(map, key), key);
+  }
+  // Infinite figures (a real-time factor over no wall time) are allowed.
   double real(const YAML::Node& map, const char* key) const {
-    const double v = scalar<double>(map, key);
-    if (std::isnan(v)) throw InputError(where(map[key]), std::string("'") + key + "' is NaN");
-    return v;
+    return yamlutil::number(file_, require(map, key), key, false);
   }
   std::pair<double, double> pair(const YAML::Node& map, const char* key) const {
-    const YAML::Node n = require(map, key);
-    if (!n.IsSequence() || n.size() != 2)
-      throw InputError(where(n), std::string("'") + key + "' must be a list of two numbers");
-    try {
-      return {n[0].as<double>(), n[1].as<double>()};
-    } catch (const YAML::Exception&) {
-      throw InputError(where(n), std::string("'") + key + "' must be a list of two numbers");
-    }
+    return yamlutil::numberPair(file_, require(map, key), key);
   }
   int agent(const YAML::Node& map, const char* key) const {
-    const std::string name = scalar<std::string>(map, key);
+    const std::string name = text(map, key);
     auto it = agents_.find(name);
     if (it == agents_.end())
       throw InputError(where(map[key]), "agent '" + name + "' is not in the scenario");
@@ -88,16 +62,16 @@ void writeSimResultFile(const std::filesystem::path& path, const SimResult& r,
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "mode" << YAML::Value << modeName(r.mode);
-  out << YAML::Key << "hz" << YAML::Value << number(r.hz);
-  out << YAML::Key << "tolerance" << YAML::Value << number(r.tolerance);
+  out << YAML::Key << "hz" << YAML::Value << formatNumber(r.hz);
+  out << YAML::Key << "tolerance" << YAML::Value << formatNumber(r.tolerance);
   out << YAML::Key << "robot_contacts" << YAML::Value << r.robotContacts;
   out << YAML::Key << "wall_contacts" << YAML::Value << r.wallContacts;
-  out << YAML::Key << "max_tracking_error" << YAML::Value << number(r.maxTrackingError);
-  out << YAML::Key << "simulated_time" << YAML::Value << number(r.simulatedTime);
-  out << YAML::Key << "wall_time" << YAML::Value << number(r.wallTime);
-  out << YAML::Key << "cpu_time" << YAML::Value << number(r.cpuTime);
+  out << YAML::Key << "max_tracking_error" << YAML::Value << formatNumber(r.maxTrackingError);
+  out << YAML::Key << "simulated_time" << YAML::Value << formatNumber(r.simulatedTime);
+  out << YAML::Key << "wall_time" << YAML::Value << formatNumber(r.wallTime);
+  out << YAML::Key << "cpu_time" << YAML::Value << formatNumber(r.cpuTime);
   out << YAML::Key << "steps" << YAML::Value << r.steps;
-  out << YAML::Key << "real_time_factor" << YAML::Value << number(r.realTimeFactor);
+  out << YAML::Key << "real_time_factor" << YAML::Value << formatNumber(r.realTimeFactor);
   out << YAML::Key << "disagreements" << YAML::Value << r.disagreements;
   out << YAML::Key << "contacts" << YAML::Value << YAML::BeginSeq;
   for (const ContactRecord& c : r.contacts) {
@@ -110,18 +84,18 @@ void writeSimResultFile(const std::filesystem::path& path, const SimResult& r,
       out << YAML::Key << "cell" << YAML::Value << YAML::Flow << YAML::BeginSeq << c.wallCell.x
           << c.wallCell.y << YAML::EndSeq;
     }
-    out << YAML::Key << "start" << YAML::Value << number(c.start);
-    out << YAML::Key << "end" << YAML::Value << number(c.end);
+    out << YAML::Key << "start" << YAML::Value << formatNumber(c.start);
+    out << YAML::Key << "end" << YAML::Value << formatNumber(c.end);
     out << YAML::Key << "position" << YAML::Value;
     emitPoint(out, c.position.x(), c.position.y());
-    out << YAML::Key << "max_depth" << YAML::Value << number(c.maxDepth);
+    out << YAML::Key << "max_depth" << YAML::Value << formatNumber(c.maxDepth);
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
   out << YAML::Key << "disagreement_list" << YAML::Value << YAML::BeginSeq;
   for (const Disagreement& d : r.disagreementList) {
     out << YAML::BeginMap;
-    out << YAML::Key << "t" << YAML::Value << number(d.t);
+    out << YAML::Key << "t" << YAML::Value << formatNumber(d.t);
     out << YAML::Key << "a" << YAML::Value << name(d.a);
     if (d.b >= 0) {
       out << YAML::Key << "b" << YAML::Value << name(d.b);
@@ -130,8 +104,8 @@ void writeSimResultFile(const std::filesystem::path& path, const SimResult& r,
           << d.wallCell.y << YAML::EndSeq;
     }
     out << YAML::Key << "seen_by" << YAML::Value << (d.sweptSaw ? "swept" : "box2d");
-    out << YAML::Key << "swept_depth" << YAML::Value << number(d.sweptDepth);
-    out << YAML::Key << "sampled_depth" << YAML::Value << number(d.sampledDepth);
+    out << YAML::Key << "swept_depth" << YAML::Value << formatNumber(d.sweptDepth);
+    out << YAML::Key << "sampled_depth" << YAML::Value << formatNumber(d.sampledDepth);
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
@@ -142,37 +116,30 @@ void writeSimResultFile(const std::filesystem::path& path, const SimResult& r,
 
 SimResult readSimResultFile(const std::filesystem::path& path, const Scenario& scenario) {
   const std::string file = path.string();
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw InputError(file, "cannot open the file");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file + ":" + std::to_string(e.mark.line + 1), "YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = yamlutil::loadFile(file);
   const Reader in(file, scenario);
   if (!root.IsMap()) throw InputError(file, "the result is not a YAML mapping");
   SimResult r;
-  const std::string mode = in.scalar<std::string>(root, "mode");
+  const std::string mode = in.text(root, "mode");
   if (mode != "detect" && mode != "physical")
     throw InputError(in.where(root["mode"]), "mode must be detect or physical");
   r.mode = mode == "detect" ? Mode::kDetect : Mode::kPhysical;
   r.hz = in.real(root, "hz");
   r.tolerance = in.real(root, "tolerance");
-  r.robotContacts = in.scalar<int>(root, "robot_contacts");
-  r.wallContacts = in.scalar<int>(root, "wall_contacts");
+  r.robotContacts = in.integer(root, "robot_contacts");
+  r.wallContacts = in.integer(root, "wall_contacts");
   r.maxTrackingError = in.real(root, "max_tracking_error");
   r.simulatedTime = in.real(root, "simulated_time");
   r.wallTime = in.real(root, "wall_time");
   if (root["cpu_time"]) r.cpuTime = in.real(root, "cpu_time");
-  r.steps = in.scalar<long long>(root, "steps");
+  r.steps = in.integer<long long>(root, "steps");
   r.realTimeFactor = in.real(root, "real_time_factor");
-  r.disagreements = in.scalar<int>(root, "disagreements");
+  r.disagreements = in.integer(root, "disagreements");
   const YAML::Node contacts = in.require(root, "contacts");
   if (!contacts.IsSequence()) throw InputError(in.where(contacts), "'contacts' must be a list");
   for (const YAML::Node& n : contacts) {
     ContactRecord c;
-    const std::string type = in.scalar<std::string>(n, "type");
+    const std::string type = in.text(n, "type");
     if (type != "robot" && type != "wall")
       throw InputError(in.where(n), "contact type must be robot or wall");
     c.a = in.agent(n, "a");
@@ -201,7 +168,7 @@ SimResult readSimResultFile(const std::filesystem::path& path, const Scenario& s
         const auto [x, y] = in.pair(n, "cell");
         d.wallCell = {static_cast<int>(x), static_cast<int>(y)};
       }
-      d.sweptSaw = in.scalar<std::string>(n, "seen_by") == "swept";
+      d.sweptSaw = in.text(n, "seen_by") == "swept";
       d.sweptDepth = in.real(n, "swept_depth");
       d.sampledDepth = in.real(n, "sampled_depth");
       r.disagreementList.push_back(d);
