@@ -99,37 +99,38 @@ std::vector<Interval> safeIntervals(const MotionIndex& index, const Vec2& p, dou
 }
 
 std::optional<double> earliestDeparture(const MotionIndex& index, const Vec2& a, const Vec2& b,
-                                        double duration, double r, double earliest, double latest) {
-  std::vector<Interval> forbidden;
-  const Vec2 lo = a.cwiseMin(b).array() - r, hi = a.cwiseMax(b).array() + r;
-  // Look ahead in a growing window: a piece starting after windowEnd + duration can only forbid
-  // departures after windowEnd, so an answer inside the window is exact.
-  for (double window = 4.0 + 2.0 * duration;; window *= 4.0) {
-    const double windowEnd = std::min(earliest + window, latest);
+                                        double duration, double r, double earliest, double latest,
+                                        std::vector<Interval>* scratch) {
+  std::vector<Interval> own;
+  std::vector<Interval>& forbidden = scratch ? *scratch : own;
+  // Departures up to `until` depend only on the pieces active before until + duration, so look
+  // at a growing window of time rather than at every later piece filed near the move.
+  double t = earliest;
+  for (double window = 2.0;; window *= 4.0) {
+    const double until = std::min(latest, t + window);
     forbidden.clear();
-    index.forEachNear(lo, hi, earliest, windowEnd + duration, [&](const MotionIndex::Entry& e) {
+    index.forEachAlong(a, b, r, duration, t, until, [&](const MotionIndex::Entry& e) {
       const Interval iv = forbiddenDepartures(a, b, duration, r, e.motion, e.radius);
-      if (!iv.empty() && iv.hi > earliest) forbidden.push_back(iv);
+      if (!iv.empty() && iv.hi > t) forbidden.push_back(iv);
     });
     std::sort(forbidden.begin(), forbidden.end(),
               [](const Interval& x, const Interval& y) { return x.lo < y.lo; });
-    double t = earliest;
     for (const Interval& iv : forbidden) {
       if (iv.lo >= t) break;
       t = std::max(t, iv.hi);
     }
-    if (t <= windowEnd) return t;
-    if (windowEnd >= latest || !std::isfinite(t)) return std::nullopt;
+    if (t <= until) return t;
+    // Every departure before t is forbidden; none is allowed after `latest`.
+    if (t > latest || !std::isfinite(t) || until >= latest) return std::nullopt;
   }
 }
 
 bool moveCollides(const MotionIndex& index, const Vec2& a, const Vec2& b, double t0,
                   double duration, double r) {
-  const Vec2 lo = a.cwiseMin(b).array() - r, hi = a.cwiseMax(b).array() + r;
   const Vec2 v = duration > 0.0 ? Vec2((b - a) / duration) : Vec2::Zero();
   const Motion mine{t0, t0 + duration, a, v};
   bool hit = false;
-  index.forEachNear(lo, hi, t0, t0 + duration, [&](const MotionIndex::Entry& e) {
+  index.forEachAlong(a, b, r, duration, t0, t0, [&](const MotionIndex::Entry& e) {
     if (!hit && firstOverlap(mine, r, e.motion, e.radius, kPlanningTolerance)) hit = true;
   });
   return hit;

@@ -91,43 +91,7 @@ void IntervalQueries::appendSafeIntervals(const MotionIndex& index, const Vec2& 
 std::optional<double> IntervalQueries::earliestDeparture(const MotionIndex& index, const Vec2& a,
                                                          const Vec2& b, double duration, double r,
                                                          double earliest, double latest) {
-  // Departures up to `until` depend only on the pieces active before until + duration, so look
-  // at a growing window of time rather than at every later piece filed near the move.
-  double t = earliest;
-  double window = 2.0;
-  // A long move's bounding box is mostly far from it: query unit-length stretches instead, each
-  // over the times the disc can be on it (stretch k is crossed during [t0 + k L, t0 + (k+1) L]
-  // for departures t0 in [t, until]), each entry examined once.
-  const int stretches = std::max(1, static_cast<int>(std::ceil((b - a).norm())));
-  const double leg = duration / stretches;
-  for (;;) {
-    const double until = std::min(latest, t + window);
-    scratch_.clear();
-    if (seen_.size() < index.entries().size()) seen_.resize(index.entries().size(), 0);
-    ++stamp_;
-    for (int k = 0; k < stretches; ++k) {
-      const Vec2 p = a + (b - a) * (static_cast<double>(k) / stretches);
-      const Vec2 q = a + (b - a) * (static_cast<double>(k + 1) / stretches);
-      const Vec2 boxLo = p.cwiseMin(q).array() - r, boxHi = p.cwiseMax(q).array() + r;
-      index.forEachNear(
-          boxLo, boxHi, t + k * leg, until + (k + 1) * leg, [&](const MotionIndex::Entry& e) {
-            const std::size_t id = static_cast<std::size_t>(&e - index.entries().data());
-            if (seen_[id] == stamp_) return;
-            seen_[id] = stamp_;
-            const Interval iv = forbiddenDepartures(a, b, duration, r, e.motion, e.radius);
-            if (!iv.empty() && iv.hi > t) scratch_.push_back(iv);
-          });
-    }
-    std::sort(scratch_.begin(), scratch_.end(), byLo);
-    for (const Interval& iv : scratch_) {
-      if (iv.lo >= t) break;
-      t = std::max(t, iv.hi);
-    }
-    if (t <= until) return t;
-    // Every departure before t is forbidden; none is allowed after `latest`.
-    if (t > latest || !std::isfinite(t) || until >= latest) return std::nullopt;
-    window *= 4.0;
-  }
+  return wfsim::earliestDeparture(index, a, b, duration, r, earliest, latest, &scratch_);
 }
 
 SafeIntervalTable::SafeIntervalTable(const GridMap& map, double radius)

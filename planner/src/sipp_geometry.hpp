@@ -1,8 +1,8 @@
 #pragma once
 
 // Geometry and interval queries of the prioritized SIPP planners, with reusable buffers: the
-// core's safeIntervals()/earliestDeparture() allocate on every call, which the searches cannot
-// afford in their inner loop.
+// core's safeIntervals() allocates on every call, which the searches cannot afford in their
+// inner loop.
 
 #include <cstdint>
 #include <optional>
@@ -37,7 +37,8 @@ class ReservedDiscs {
   std::vector<double> radius_;  // by cell index; 0 when the cell is not reserved
 };
 
-// Interval queries against a MotionIndex, equal to the core's functions of the same names.
+// Interval queries against a MotionIndex, equal to the core's functions of the same names, with
+// one buffer for all calls.
 class IntervalQueries {
  public:
   // Appends the safe intervals within [from, inf) of a disc of radius r resting at p.
@@ -49,8 +50,6 @@ class IntervalQueries {
 
  private:
   std::vector<Interval> scratch_;
-  std::vector<std::uint32_t> seen_;  // by index entry: the query that last examined it
-  std::uint32_t stamp_ = 0;
 };
 
 // The safe intervals of every cell for discs of one radius, brought up to date as each trajectory

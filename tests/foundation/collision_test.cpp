@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
+#include "random_motion.hpp"
 #include "wfsim/collision.hpp"
 #include "wfsim/motion_index.hpp"
 #include "wfsim/rng.hpp"
@@ -216,6 +218,41 @@ TEST(MotionIndex, EarliestDepartureWaitsForTheCrossing) {
   EXPECT_GT(*t, 1.0);
   EXPECT_FALSE(moveCollides(index, Vec2(4, 5), Vec2(6, 5), *t, 2.0, kDefaultRadius));
   EXPECT_TRUE(moveCollides(index, Vec2(4, 5), Vec2(6, 5), *t - 0.01, 2.0, kDefaultRadius));
+}
+
+// The walk along a move reads only the cells near it, each over the times the disc can be near
+// it; every piece that forbids some departure in the window must still be visited, once.
+TEST(MotionIndex, AlongAMoveEveryPieceThatCanHitIsVisitedOnce) {
+  Rng rng(77);
+  const GridMap map(12, 10);
+  int hits = 0, skipped = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    MotionIndex index(map.width(), map.height());
+    for (int k = 0; k < 10; ++k) {
+      index.add(k, testing::randomTrajectory(rng, map), rng.uniform(0.2, 0.5));
+    }
+    const Vec2 a = centerOf(testing::randomCell(rng, map));
+    const Vec2 b = trial % 4 ? centerOf(testing::randomCell(rng, map)) : a;  // some waits
+    const double r = rng.uniform(0.2, 0.5);
+    const double duration = std::max((b - a).norm(), 0.5) * rng.uniform(0.7, 1.5);
+    const double t0 = rng.uniform(0.0, 8.0), t1 = t0 + rng.uniform(0.0, 3.0);
+    std::map<const MotionIndex::Entry*, int> visits;
+    index.forEachAlong(a, b, r, duration, t0, t1,
+                       [&](const MotionIndex::Entry& e) { ++visits[&e]; });
+    for (const MotionIndex::Entry& e : index.entries()) {
+      const Interval iv = forbiddenDepartures(a, b, duration, r, e.motion, e.radius);
+      const bool inWindow = !iv.empty() && iv.lo < t1 && iv.hi > t0;
+      if (inWindow) {
+        EXPECT_EQ(visits[&e], 1) << "trial " << trial;
+        ++hits;
+      } else if (visits[&e] == 0) {
+        ++skipped;
+      }
+      EXPECT_LE(visits[&e], 1) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(hits, 300);
+  EXPECT_GT(skipped, 10000);  // and most pieces are not read at all
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -49,6 +51,50 @@ class MotionIndex {
     }
   }
 
+  // Calls f(const Entry&) once for every piece that may reach a disc of radius r moving from a
+  // to b in `duration`, departing at some time in [t0, t1]: each cell near the segment is read
+  // once, over the times the disc can be near it, so long moves cost their length, not the area
+  // of their bounding box.
+  template <class F>
+  void forEachAlong(const Vec2& a, const Vec2& b, double r, double duration, double t0, double t1,
+                    F&& f) const {
+    ++stamp_;
+    const Vec2 d = b - a;
+    const double reach = 0.5 + r;  // a cell is read while the disc's box overlaps its square
+    // The fractions s of the move at which coordinate `axis` is within reach of c.
+    auto near = [&](int axis, int c, double& lo, double& hi) {
+      if (std::abs(d[axis]) < 1e-12) {
+        lo = 0.0;
+        hi = std::abs(a[axis] - c) <= reach ? 1.0 : -1.0;
+        return;
+      }
+      double u = (c - reach - a[axis]) / d[axis], v = (c + reach - a[axis]) / d[axis];
+      if (u > v) std::swap(u, v);
+      lo = std::max(0.0, u);
+      hi = std::min(1.0, v);
+    };
+    const int x0 = clampX(std::min(a.x(), b.x()) - r), x1 = clampX(std::max(a.x(), b.x()) + r);
+    for (int x = x0; x <= x1; ++x) {
+      double xlo, xhi;
+      near(0, x, xlo, xhi);
+      if (xlo > xhi) continue;
+      const double ya = a.y() + xlo * d.y(), yb = a.y() + xhi * d.y();
+      const int y0 = clampY(std::min(ya, yb) - r), y1 = clampY(std::max(ya, yb) + r);
+      for (int y = y0; y <= y1; ++y) {
+        double ylo, yhi;
+        near(1, y, ylo, yhi);
+        const double lo = std::max(xlo, ylo), hi = std::min(xhi, yhi);
+        if (lo > hi) continue;
+        const double from = t0 + lo * duration, until = t1 + hi * duration;
+        for (const Filed& p : buckets_[y * width_ + x]) {
+          if (p.t1 < from || p.t0 > until || seen_[p.id] == stamp_) continue;
+          seen_[p.id] = stamp_;
+          f(entries_[p.id]);
+        }
+      }
+    }
+  }
+
  private:
   int clampX(double x) const;
   int clampY(double y) const;
@@ -80,9 +126,11 @@ std::vector<Interval> safeIntervals(const MotionIndex& index, const Vec2& p, dou
 
 // The earliest departure t0 in [earliest, latest] at which moving from a to b in `duration` is
 // collision-free against the index; nullopt when there is none. The rest before and after the
-// move is not checked (safe intervals do that).
+// move is not checked (safe intervals do that). `scratch`, when given, is reused for the
+// forbidden intervals instead of allocating.
 std::optional<double> earliestDeparture(const MotionIndex& index, const Vec2& a, const Vec2& b,
-                                        double duration, double r, double earliest, double latest);
+                                        double duration, double r, double earliest, double latest,
+                                        std::vector<Interval>* scratch = nullptr);
 
 // True when the move departing at t0 collides with an indexed trajectory.
 bool moveCollides(const MotionIndex& index, const Vec2& a, const Vec2& b, double t0,

@@ -1,6 +1,6 @@
 #pragma once
 
-// Random maps and fixed trajectories for the SIPP suites' property tests.
+// Random maps and fixed trajectories for the property tests.
 
 #include "wfsim/grid_map.hpp"
 #include "wfsim/rng.hpp"
