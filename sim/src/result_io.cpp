@@ -73,6 +73,24 @@ void writeSimResultFile(const std::filesystem::path& path, const SimResult& r,
   out << YAML::Key << "steps" << YAML::Value << r.steps;
   out << YAML::Key << "real_time_factor" << YAML::Value << formatNumber(r.realTimeFactor);
   out << YAML::Key << "disagreements" << YAML::Value << r.disagreements;
+  if (!r.delays.empty()) {
+    out << YAML::Key << "delays" << YAML::Value << YAML::BeginSeq;
+    for (const Delay& d : r.delays) {
+      out << YAML::Flow << YAML::BeginMap;
+      out << YAML::Key << "agent" << YAML::Value << name(d.agent);
+      out << YAML::Key << "at" << YAML::Value << formatNumber(d.at);
+      out << YAML::Key << "duration" << YAML::Value << formatNumber(d.duration);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
+  if (r.slowdown) {
+    out << YAML::Key << "slowdown" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "probability" << YAML::Value << formatNumber(r.slowdown->probability);
+    out << YAML::Key << "factor" << YAML::Value << formatNumber(r.slowdown->factor);
+    out << YAML::Key << "seed" << YAML::Value << r.slowdown->seed;
+    out << YAML::EndMap;
+  }
   out << YAML::Key << "contacts" << YAML::Value << YAML::BeginSeq;
   for (const ContactRecord& c : r.contacts) {
     out << YAML::BeginMap;
@@ -135,6 +153,16 @@ SimResult readSimResultFile(const std::filesystem::path& path, const Scenario& s
   r.steps = in.integer<long long>(root, "steps");
   r.realTimeFactor = in.real(root, "real_time_factor");
   r.disagreements = in.integer(root, "disagreements");
+  if (const YAML::Node list = root["delays"]) {
+    if (!list.IsSequence()) throw InputError(in.where(list), "'delays' must be a list");
+    for (const YAML::Node& n : list) {
+      r.delays.push_back({in.agent(n, "agent"), in.real(n, "at"), in.real(n, "duration")});
+    }
+  }
+  if (const YAML::Node n = root["slowdown"]) {
+    r.slowdown = Slowdown{in.real(n, "probability"), in.real(n, "factor"),
+                          in.integer<std::uint64_t>(n, "seed")};
+  }
   const YAML::Node contacts = in.require(root, "contacts");
   if (!contacts.IsSequence()) throw InputError(in.where(contacts), "'contacts' must be a list");
   for (const YAML::Node& n : contacts) {

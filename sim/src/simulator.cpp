@@ -158,7 +158,16 @@ SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions&
   result.mode = options.mode;
   result.hz = options.hz;
   result.tolerance = options.tolerance;
+  result.delays = options.delays;
+  result.slowdown = options.slowdown;
   return result;
+}
+
+Plan executedReference(const Plan& plan, const SimResult& result) {
+  SimOptions faults;
+  faults.delays = result.delays;
+  faults.slowdown = result.slowdown;
+  return applyFaults(plan, faults);
 }
 
 std::string summaryLine(const SimResult& r) {

@@ -5,9 +5,12 @@
 #include <algorithm>
 #include <fstream>
 
+#include "pixel_util.hpp"
 #include "render_fixtures.hpp"
 #include "test_util.hpp"
+#include "wfsim/render/frame_renderer.hpp"
 #include "wfsim/render/png_io.hpp"
+#include "wfsim/render/style.hpp"
 
 namespace wfsim {
 namespace {
@@ -39,6 +42,31 @@ TEST_F(RenderCli, StillAtT) {
   const render::Image img = render::readPng(dir / "still.png");
   EXPECT_EQ(img.width, 320);
   EXPECT_EQ(img.height, 200);
+}
+
+// A simulation result carries its run's delays, and the still shows the robot where it stopped
+// (robot 0 halts at (2, 4) from t = 1 to 5), not where the plan has it at t = 3, (4, 4).
+TEST_F(RenderCli, WithASimResultRobotsAreDrawnAsExecuted) {
+  const std::string cwd = dir.path().string();
+  ASSERT_EQ(testing::runWfsim("simulate s.yaml p.yaml --delay agent0:1:4 -o r.yaml", cwd).exitCode,
+            0);
+  const auto withSim = testing::runWfsim(
+      "render s.yaml p.yaml --sim r.yaml --at 3 --size 400x300 -o executed.png", cwd);
+  ASSERT_EQ(withSim.exitCode, 0) << withSim.out;
+  EXPECT_NE(withSim.out.find("executed motion: 1 delay"), std::string::npos) << withSim.out;
+  ASSERT_EQ(
+      testing::runWfsim("render s.yaml p.yaml --at 3 --size 400x300 -o planned.png", cwd).exitCode,
+      0);
+  const render::FrameRenderer layout(testing::smallScenario(), testing::smallPlan(), nullptr, 400,
+                                     300);
+  const render::ViewTransform& v = layout.view();
+  const render::Image executed = render::readPng(dir / "executed.png");
+  const render::Image planned = render::readPng(dir / "planned.png");
+  const render::Rgba robot = render::robotColor(0);
+  EXPECT_PRED3(render::near, render::pixelAt(executed, v, Vec2(2, 4)), robot, 0);
+  EXPECT_FALSE(render::near(render::pixelAt(executed, v, Vec2(4, 4)), robot, 30));
+  EXPECT_PRED3(render::near, render::pixelAt(planned, v, Vec2(4, 4)), robot, 0);
+  EXPECT_FALSE(render::near(render::pixelAt(planned, v, Vec2(2, 4)), robot, 30));
 }
 
 TEST_F(RenderCli, MissingFfmpegIsOneLineAndExitFive) {

@@ -24,6 +24,8 @@ SimResult sampleResult() {
   r.mode = Mode::kPhysical;
   r.hz = 240;
   r.tolerance = 1e-4;
+  r.delays = {{1, 2.5, 0.1 + 0.2}};
+  r.slowdown = Slowdown{0.25, 1.5, 18446744073709551615ull};
   return r;
 }
 
@@ -58,6 +60,14 @@ TEST(ResultIo, RoundTripsExactlyWithAwkwardAgentNames) {
   EXPECT_EQ(back.disagreementList[0].sweptDepth, 2e-4);
   EXPECT_EQ(back.mode, Mode::kPhysical);
   EXPECT_EQ(back.hz, 240.0);
+  ASSERT_EQ(back.delays.size(), 1u);
+  EXPECT_EQ(back.delays[0].agent, 1);
+  EXPECT_EQ(back.delays[0].at, 2.5);
+  EXPECT_EQ(back.delays[0].duration, 0.1 + 0.2);
+  ASSERT_TRUE(back.slowdown);
+  EXPECT_EQ(back.slowdown->probability, 0.25);
+  EXPECT_EQ(back.slowdown->factor, 1.5);
+  EXPECT_EQ(back.slowdown->seed, 18446744073709551615ull);
   EXPECT_EQ(back.tolerance, 1e-4);
   // No temporary is left beside the result.
   int files = 0;

@@ -38,7 +38,9 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
       "render", "Draw an execution offscreen: an mp4, a folder of PNG frames, or one PNG (--at)");
   sub->add_option("scenario", opt->scenario, "Scenario YAML or .scen")->required();
   sub->add_option("plan", opt->plan, "Plan YAML")->required();
-  sub->add_option("--sim", opt->sim, "Simulation result: robots in contact are drawn red");
+  sub->add_option("--sim", opt->sim,
+                  "Simulation result: robots in contact are drawn red, and moved as executed "
+                  "(its delays and slowdowns)");
   sub->add_option("-o,--out", opt->out, "OUT.mp4, DIR/ for PNG frames, or still.png with --at")
       ->required();
   sub->add_option("--at", opt->at, "Render the one frame at this time (seconds) to a PNG");
@@ -63,7 +65,15 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
     Plan plan = readPlanFile(opt->plan);
     matchScheduleToScenario(plan, s, opt->plan);
     std::optional<sim::SimResult> contacts;
-    if (!opt->sim.empty()) contacts = sim::readSimResultFile(opt->sim, s);
+    if (!opt->sim.empty()) {
+      contacts = sim::readSimResultFile(opt->sim, s);
+      // Draw the robots where the run moved them: its delays and slowdowns applied.
+      if (!contacts->delays.empty() || contacts->slowdown) {
+        plan = sim::executedReference(plan, *contacts);
+        std::cout << "drawing the executed motion: " << contacts->delays.size() << " delay(s)"
+                  << (contacts->slowdown ? " and a slowdown" : "") << " from " << opt->sim << "\n";
+      }
+    }
     const sim::SimResult* c = contacts ? &*contacts : nullptr;
     if (still) {
       render::renderStill(s, plan, c, *opt->at, opt->render, out);

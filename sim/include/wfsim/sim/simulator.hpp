@@ -73,6 +73,9 @@ struct SimResult {
   Mode mode = Mode::kDetect;
   double hz = 0.0;
   double tolerance = 0.0;
+  // The faults the run applied, so that a renderer can draw the motion that was executed.
+  std::vector<Delay> delays;
+  std::optional<Slowdown> slowdown;
 };
 
 inline constexpr std::size_t kMaxListedDisagreements = 100;
@@ -89,5 +92,10 @@ SimResult readSimResultFile(const std::filesystem::path& path, const Scenario& s
 std::string summaryLine(const SimResult& result);
 
 std::string modeName(Mode mode);
+
+// The trajectories the robots of `result`'s run tracked: the plan with the run's faults
+// applied. In detect mode these are the executed positions; in physical mode they are within the
+// run's max_tracking_error of them.
+Plan executedReference(const Plan& plan, const SimResult& result);
 
 }  // namespace wfsim::sim
