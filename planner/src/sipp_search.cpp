@@ -137,13 +137,16 @@ DepartureWindow departureWindow(double gFrom, const Interval& here, const Interv
   return {std::max(gFrom, there.lo - duration), std::min(here.hi, there.hi - duration)};
 }
 
+double moveDuration(const SafeIntervalSpace& space, int fromCell, int toCell) {
+  const GridMap& map = space.map();
+  return (centerOf(map.cellAt(toCell)) - centerOf(map.cellAt(fromCell))).norm() / space.speed();
+}
+
 }  // namespace
 
 void SippSearch::relax(SafeIntervalSpace& space, int from, int to) {
   const Interval here = space.interval(from);
-  const double duration =
-      (centerOf(map_.cellAt(to)) - centerOf(map_.cellAt(space.cellOf(from)))).norm() /
-      space.speed();
+  const double duration = moveDuration(space, space.cellOf(from), to);
   const auto [first, last] = space.intervalsOf(to);
   grow(space.stateCount());
   const double h = heuristic(to);
@@ -160,8 +163,7 @@ void SippSearch::relax(SafeIntervalSpace& space, int from, int to) {
 
 bool SippSearch::evaluate(SafeIntervalSpace& space, const OpenNode& node) {
   const int fromCell = space.cellOf(node.from), toCell = space.cellOf(node.state);
-  const double duration =
-      (centerOf(map_.cellAt(toCell)) - centerOf(map_.cellAt(fromCell))).norm() / space.speed();
+  const double duration = moveDuration(space, fromCell, toCell);
   const DepartureWindow w = departureWindow(g_[node.from], space.interval(node.from),
                                             space.interval(node.state), duration);
   // Only an arrival before the best one known is of use.
