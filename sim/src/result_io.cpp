@@ -1,3 +1,4 @@
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -156,12 +157,21 @@ SimResult readSimResultFile(const std::filesystem::path& path, const Scenario& s
   if (const YAML::Node list = root["delays"]) {
     if (!list.IsSequence()) throw InputError(in.where(list), "'delays' must be a list");
     for (const YAML::Node& n : list) {
-      r.delays.push_back({in.agent(n, "agent"), in.real(n, "at"), in.real(n, "duration")});
+      const Delay d{in.agent(n, "agent"), in.real(n, "at"), in.real(n, "duration")};
+      if (!(d.at >= 0.0 && d.duration >= 0.0 && std::isfinite(d.at + d.duration))) {
+        throw InputError(in.where(n), "a delay's 'at' and 'duration' must be finite and >= 0");
+      }
+      r.delays.push_back(d);
     }
   }
   if (const YAML::Node n = root["slowdown"]) {
-    r.slowdown = Slowdown{in.real(n, "probability"), in.real(n, "factor"),
-                          in.integer<std::uint64_t>(n, "seed")};
+    const Slowdown sd{in.real(n, "probability"), in.real(n, "factor"),
+                      in.integer<std::uint64_t>(n, "seed")};
+    if (!(sd.probability >= 0.0 && sd.probability <= 1.0 && sd.factor >= 1.0 &&
+          std::isfinite(sd.factor))) {
+      throw InputError(in.where(n), "the slowdown needs a probability in [0, 1], a factor >= 1");
+    }
+    r.slowdown = sd;
   }
   const YAML::Node contacts = in.require(root, "contacts");
   if (!contacts.IsSequence()) throw InputError(in.where(contacts), "'contacts' must be a list");

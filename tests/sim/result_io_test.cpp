@@ -96,6 +96,10 @@ TEST(ResultIo, BadFilesAreInputErrors) {
   EXPECT_THROW(readSimResultFile(broken("mode: physical", "mode: dream"), s), InputError);
   EXPECT_THROW(readSimResultFile(broken("type: wall", "type: door"), s), InputError);
   EXPECT_THROW(readSimResultFile(broken("max_tracking_error", "tracking"), s), InputError);
+  EXPECT_THROW(readSimResultFile(broken("duration: 0.30000000000000004", "duration: -1"), s),
+               InputError);
+  EXPECT_THROW(readSimResultFile(broken("factor: 1.5", "factor: 0.5"), s), InputError);
+  EXPECT_THROW(readSimResultFile(broken("agent: a1", "agent: nobody"), s), InputError);
 }
 
 }  // namespace
