@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "test_util.hpp"
 #include "wfsim/grid_map.hpp"
 #include "wfsim/plan.hpp"
 #include "wfsim/scenario.hpp"
@@ -52,11 +53,6 @@ inline SampledReport sampledCheck(const Scenario& s, const Plan& plan, double st
     }
   }
   return report;
-}
-
-// True when the sanitizer build runs the tests (heavy sweeps shrink there).
-inline bool sanitized() {
-  return std::getenv("WFSIM_SANITIZED") != nullptr;
 }
 
 }  // namespace wfsim::testing

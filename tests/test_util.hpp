@@ -6,12 +6,20 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
 namespace wfsim::testing {
+
+// True when the sanitizer build runs the tests (tools/setup sets WFSIM_SANITIZED=1 there); heavy
+// sweeps shrink then.
+inline bool sanitized() {
+  const char* v = std::getenv("WFSIM_SANITIZED");
+  return v && std::string(v) == "1";
+}
 
 struct CliResult {
   int exitCode = -1;

@@ -12,17 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "test_util.hpp"
 #include "wfsim/lower_bounds.hpp"
 #include "wfsim/plan.hpp"
 #include "wfsim/rng.hpp"
 #include "wfsim/scenario.hpp"
 
 namespace wfsim::testing {
-
-inline bool sanitized() {
-  const char* v = std::getenv("WFSIM_SANITIZED");
-  return v && std::string(v) == "1";
-}
 
 // Expands each trajectory into its cell at every step (step = 1 / speed) and checks: integer
 // step times, cell-centre waypoints, unit 4-connected moves or waits over free cells, start and

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "test_util.hpp"
 #include "wfsim/collision.hpp"
 #include "wfsim/grid_search.hpp"
 #include "wfsim/planner.hpp"
@@ -15,10 +16,6 @@
 #include "wfsim/trajectory.hpp"
 
 namespace wfsim::testing {
-
-inline bool sanitized() {
-  return std::getenv("WFSIM_SANITIZED") != nullptr;
-}
 
 inline Scenario openScenario(int w, int h, const std::vector<std::pair<Cell, Cell>>& endpoints) {
   Scenario s;

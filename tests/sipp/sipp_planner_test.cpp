@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "oracle.hpp"
 #include "test_util.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/planner.hpp"
@@ -17,11 +18,6 @@
 namespace wfsim {
 namespace {
 
-bool sanitized() {
-  const char* v = std::getenv("WFSIM_SANITIZED");
-  return v && std::string(v) == "1";
-}
-
 bool solvedOf(const Plan& plan) {
   const StatValue* v = plan.stats.find("solved");
   return v && std::get<bool>(*v);
@@ -30,42 +26,6 @@ bool solvedOf(const Plan& plan) {
 std::string messageOf(const Plan& plan) {
   const StatValue* v = plan.stats.find("message");
   return v ? std::get<std::string>(*v) : "";
-}
-
-double distanceToSquare(const Vec2& p, Cell c) {
-  const Vec2 lo = centerOf(c).array() - 0.5, hi = centerOf(c).array() + 0.5;
-  return (p - p.cwiseMax(lo).cwiseMin(hi)).norm();
-}
-
-// Dense sampling of every agent pair and every agent against the walls. Sampled distances are
-// never below the true minimum, so a valid plan can never fail this check.
-void expectSampledCollisionFree(const Scenario& s, const Plan& plan, double dt) {
-  double horizon = 0.0;
-  for (const AgentPlan& a : plan.schedule) horizon = std::max(horizon, a.trajectory.endTime());
-  horizon += 1.0;
-  const std::size_t n = s.agents.size();
-  std::vector<Vec2> at(n);
-  for (double t = 0.0; t <= horizon; t += dt) {
-    for (std::size_t i = 0; i < n; ++i) at[i] = plan.schedule[i].trajectory.positionAt(t);
-    for (std::size_t i = 0; i < n; ++i) {
-      const double ri = s.agents[i].radius;
-      for (std::size_t j = i + 1; j < n; ++j) {
-        const double d = (at[i] - at[j]).norm();
-        ASSERT_GE(d, ri + s.agents[j].radius - kContactTolerance)
-            << s.agents[i].name << " and " << s.agents[j].name << " at t = " << t;
-      }
-      const Cell c{static_cast<int>(std::lround(at[i].x())),
-                   static_cast<int>(std::lround(at[i].y()))};
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          const Cell w{c.x + dx, c.y + dy};
-          if (!s.map.blocked(w)) continue;
-          ASSERT_GE(distanceToSquare(at[i], w), ri - kContactTolerance)
-              << s.agents[i].name << " in the wall " << w.x << "," << w.y << " at t = " << t;
-        }
-      }
-    }
-  }
 }
 
 // The plan's shape: starts at t = 0 at the start, ends at the goal, waypoints at cell centres,
@@ -101,7 +61,9 @@ void expectValid(const Scenario& s, const Plan& plan, double dt = 0.01) {
   EXPECT_TRUE(report.errors.empty()) << report.errors.front();
   EXPECT_TRUE(report.conflicts.empty()) << describe(report.conflicts.front(), s);
   EXPECT_TRUE(report.warnings.empty()) << report.warnings.front();
-  expectSampledCollisionFree(s, plan, dt);
+  // The independent oracle: positions sampled densely, no closed forms.
+  const testing::SampledReport sampled = testing::sampledCheck(s, plan, dt);
+  EXPECT_LE(sampled.worstDepth, kContactTolerance) << sampled.where;
 }
 
 Scenario parse(const std::string& rows, std::vector<Agent> agents) {
@@ -133,7 +95,7 @@ class SippVariants : public ::testing::TestWithParam<std::string> {};
 TEST_P(SippVariants, RandomSmallWellFormedInstancesAreValidInEveryOrder) {
   const auto planner = makePlanner(GetParam());
   Rng rng(2024);
-  const int instances = sanitized() ? 12 : 40;
+  const int instances = testing::sanitized() ? 12 : 40;
   int planned = 0, waited = 0;
   for (int k = 0; k < instances; ++k) {
     const int w = 6 + static_cast<int>(rng.below(6)), h = 5 + static_cast<int>(rng.below(5));
@@ -258,7 +220,8 @@ TEST_P(SippVariants, TimeLimitIsReported) {
 // A small version of the sweep: both shipped maps, every plan valid.
 TEST_P(SippVariants, ShippedMapsSweep) {
   const auto planner = makePlanner(GetParam());
-  const std::vector<int> sizes = sanitized() ? std::vector<int>{40} : std::vector<int>{50, 100};
+  const std::vector<int> sizes =
+      testing::sanitized() ? std::vector<int>{40} : std::vector<int>{50, 100};
   for (const char* name : {"empty-64-64.map", "warehouse-70x46.map"}) {
     const GridMap map = loadMovingAiMap(testing::scenarioDir() / name);
     for (int n : sizes) {
