@@ -72,13 +72,15 @@ void MotionIndex::add(int agent, const Trajectory& trajectory, double radius) {
   }
 }
 
-std::vector<Interval> safeIntervals(const MotionIndex& index, const Vec2& p, double r,
-                                    double from) {
+void appendSafeIntervals(const MotionIndex& index, const Vec2& p, double r, double from,
+                         std::vector<Interval>& out, std::vector<Interval>* scratch) {
   const Cell cell{static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y()))};
   const std::vector<Interval>* cached =
       centerOf(cell) == p ? index.unsafeAtCentre(cell, r) : nullptr;
-  std::vector<Interval> fresh;
+  std::vector<Interval> own;
+  std::vector<Interval>& fresh = scratch ? *scratch : own;
   if (!cached) {
+    fresh.clear();
     const Vec2 lo = p.array() - r, hi = p.array() + r;
     index.forEachNear(lo, hi, from, kInfinity, [&](const MotionIndex::Entry& e) {
       const Interval iv = forbiddenDepartures(p, p, 0.0, r, e.motion, e.radius);
@@ -87,14 +89,18 @@ std::vector<Interval> safeIntervals(const MotionIndex& index, const Vec2& p, dou
     std::sort(fresh.begin(), fresh.end(),
               [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
   }
-  const std::vector<Interval>& unsafe = cached ? *cached : fresh;
-  std::vector<Interval> safe;
   double t = from;
-  for (const Interval& iv : unsafe) {
-    if (iv.lo > t) safe.push_back({t, iv.lo});
+  for (const Interval& iv : cached ? *cached : fresh) {
+    if (iv.lo > t) out.push_back({t, iv.lo});
     t = std::max(t, iv.hi);
   }
-  if (std::isfinite(t)) safe.push_back({t, kInfinity});
+  if (std::isfinite(t)) out.push_back({t, kInfinity});
+}
+
+std::vector<Interval> safeIntervals(const MotionIndex& index, const Vec2& p, double r,
+                                    double from) {
+  std::vector<Interval> safe;
+  appendSafeIntervals(index, p, r, from, safe);
   return safe;
 }
 

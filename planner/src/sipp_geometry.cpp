@@ -13,10 +13,6 @@ int cellOf(double v) {
   return static_cast<int>(std::floor(v + 0.5));
 }
 
-bool byLo(const Interval& x, const Interval& y) {
-  return x.lo < y.lo;
-}
-
 }  // namespace
 
 bool discLineOfSightFast(const GridMap& map, const Vec2& a, const Vec2& b, double r) {
@@ -73,19 +69,7 @@ bool ReservedDiscs::overlaps(const Vec2& a, const Vec2& b, double r) const {
 
 void IntervalQueries::appendSafeIntervals(const MotionIndex& index, const Vec2& p, double r,
                                           double from, std::vector<Interval>& out) {
-  scratch_.clear();
-  const Vec2 lo = p.array() - r, hi = p.array() + r;
-  index.forEachNear(lo, hi, from, kInfinity, [&](const MotionIndex::Entry& e) {
-    const Interval iv = forbiddenDepartures(p, p, 0.0, r, e.motion, e.radius);
-    if (!iv.empty() && iv.hi > from) scratch_.push_back(iv);
-  });
-  std::sort(scratch_.begin(), scratch_.end(), byLo);
-  double t = from;
-  for (const Interval& iv : scratch_) {
-    if (iv.lo > t) out.push_back({t, iv.lo});
-    t = std::max(t, iv.hi);
-  }
-  if (std::isfinite(t)) out.push_back({t, kInfinity});
+  wfsim::appendSafeIntervals(index, p, r, from, out, &scratch_);
 }
 
 std::optional<double> IntervalQueries::earliestDeparture(const MotionIndex& index, const Vec2& a,

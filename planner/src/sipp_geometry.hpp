@@ -1,8 +1,7 @@
 #pragma once
 
 // Geometry and interval queries of the prioritized SIPP planners, with reusable buffers: the
-// core's safeIntervals() allocates on every call, which the searches cannot afford in their
-// inner loop.
+// searches cannot afford an allocation per query in their inner loop.
 
 #include <cstdint>
 #include <optional>

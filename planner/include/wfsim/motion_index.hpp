@@ -123,6 +123,9 @@ class MotionIndex {
 // none of the indexed trajectories.
 std::vector<Interval> safeIntervals(const MotionIndex& index, const Vec2& p, double r,
                                     double from = 0.0);
+// The same, appended to `out`; `scratch`, when given, is reused instead of allocating.
+void appendSafeIntervals(const MotionIndex& index, const Vec2& p, double r, double from,
+                         std::vector<Interval>& out, std::vector<Interval>* scratch = nullptr);
 
 // The earliest departure t0 in [earliest, latest] at which moving from a to b in `duration` is
 // collision-free against the index; nullopt when there is none. The rest before and after the
