@@ -127,6 +127,21 @@ std::vector<std::string> splitCsvLine(const std::string& line) {
   return fields;
 }
 
+RunKey rowKey(const std::vector<std::string>& f, const std::array<std::size_t, 5>& at,
+              const std::string& where) {
+  RunKey key;
+  key.map = f.at(at[0]);
+  key.layout = f.at(at[1]);
+  try {
+    key.agents = std::stoi(f.at(at[2]));
+    key.seed = std::stoull(f.at(at[3]));
+  } catch (const std::exception&) {
+    throw InputError(where, "bad agents or seed field");
+  }
+  key.algorithm = f.at(at[4]);
+  return key;
+}
+
 ExistingOutput scanOutput(const std::filesystem::path& path) {
   ExistingOutput out;
   std::ifstream in(path, std::ios::binary);
@@ -157,17 +172,7 @@ ExistingOutput scanOutput(const std::filesystem::path& path) {
                          "has " + std::to_string(f.size()) + " fields, expected " +
                              std::to_string(columns().size()));
       }
-      RunKey key;
-      key.map = f[0];
-      key.layout = f[1];
-      try {
-        key.agents = std::stoi(f[2]);
-        key.seed = std::stoull(f[3]);
-      } catch (const std::exception&) {
-        throw InputError(where + ":" + std::to_string(lineNo), "bad agents or seed field");
-      }
-      key.algorithm = f[4];
-      out.done.insert(key.id());
+      out.done.insert(rowKey(f, {0, 1, 2, 3, 4}, where + ":" + std::to_string(lineNo)).id());
     }
     offset = next;
   }

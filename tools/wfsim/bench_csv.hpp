@@ -3,6 +3,7 @@
 // The results CSV: one row per run, appended one whole line at a time so that an interrupted
 // sweep leaves at most one torn last line, which the next run drops.
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <set>
@@ -36,6 +37,10 @@ std::string formatRow(const Row& row);  // one line, with the newline
 
 // Splits one CSV line (RFC 4180 quoting, no embedded newlines).
 std::vector<std::string> splitCsvLine(const std::string& line);
+// The run a row is of, from its fields map, layout, agents, seed and algorithm at the positions
+// `at` (in that order). Throws InputError(where, ...) on a bad agents or seed field.
+RunKey rowKey(const std::vector<std::string>& fields, const std::array<std::size_t, 5>& at,
+              const std::string& where);
 // The shortest text that reads back as exactly this double.
 std::string formatNumber(double value);
 

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "bench_csv.hpp"
+#include "bench_merge.hpp"
 #include "bench_progress.hpp"
 #include "bench_run.hpp"
 #include "bench_spec.hpp"
@@ -196,6 +197,8 @@ void addBenchCommand(CLI::App& app, Registry& registry) {
   sub->add_option("-o,--output", opt->output,
                   "Results CSV; rows already in it are skipped (resume)");
   sub->add_flag("--list", opt->list, "Print the runs still to do, one a line, and stop");
+  // Before bench's runner: `bench merge` marks bench parsed too, and the first parsed one runs.
+  addBenchMergeCommand(*sub, registry, [opt] { return parseSweep(*opt); });
   registry.add(sub, [opt] { return runBench(*opt); });
 }
 
