@@ -2,16 +2,11 @@
 // started here from a generated slurm.conf, an array job of 4 shards, one task killed midway and
 // the array resubmitted, the shards merged and compared with the same sweep run in one process.
 
-#include <arpa/inet.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <signal.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
-#include <csignal>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -68,44 +63,6 @@ std::size_t lineCount(const fs::path& file) {
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
 }
 
-// A running process (a zombie no longer counts).
-bool alive(pid_t pid) {
-  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-  std::string text;
-  if (!std::getline(stat, text)) return false;
-  const std::size_t paren = text.rfind(')');
-  return paren != std::string::npos && paren + 2 < text.size() && text[paren + 2] != 'Z';
-}
-
-// Two free TCP ports, so that this cluster meets neither a Slurm that runs here already nor
-// another run of this test.
-std::pair<int, int> freePorts() {
-  int ports[2] = {0, 0};
-  int fds[2] = {-1, -1};
-  for (int i = 0; i < 2; ++i) {
-    fds[i] = ::socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in addr{};
-    addr.sin_family = AF_INET;
-    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    socklen_t len = sizeof addr;
-    if (fds[i] >= 0 && ::bind(fds[i], reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0 &&
-        ::getsockname(fds[i], reinterpret_cast<sockaddr*>(&addr), &len) == 0) {
-      ports[i] = ntohs(addr.sin_port);
-    }
-  }
-  for (int fd : fds) {
-    if (fd >= 0) ::close(fd);
-  }
-  return {ports[0], ports[1]};
-}
-
-std::string shortHostname() {
-  char name[256] = {};
-  ::gethostname(name, sizeof name - 1);
-  std::string host = name;
-  return host.substr(0, host.find('.'));
-}
-
 // What is missing to run the test; empty when the tools are there. Installs the packages when
 // they are missing and this is root on Debian (tools/setup does so too), so that the test skips
 // only where they cannot be installed.
@@ -125,65 +82,29 @@ std::string missingTools() {
          install.out.substr(install.out.size() > 300 ? install.out.size() - 300 : 0);
 }
 
-// A single-node Slurm in a folder: munged with its own key and a socket under /run/munge,
-// slurmctld and slurmd from a generated slurm.conf. Everything started is stopped by its pid file
-// when the object goes, and by a watchdog should this process die without unwinding.
+// A single-node Slurm in a folder, started and stopped by tools/slurm/local-cluster (munged with
+// its own key and a socket under /run/munge, slurmctld and slurmd from a generated slurm.conf).
+// Stopped by the daemons' pid files when the object goes, and by a watchdog should this process
+// die without unwinding (a ctest timeout kills it).
 class Cluster {
  public:
-  explicit Cluster(const fs::path& dir)
-      : dir_(dir),
-        socket_("/run/munge/wfsim-test-" + std::to_string(::getpid()) + ".socket"),
-        conf_(dir / "slurm.conf") {}
-  ~Cluster() { stop(); }
+  explicit Cluster(const fs::path& dir) : dir_(dir), conf_(dir / "slurm.conf") {}
+  ~Cluster() {
+    if (started_) runCommand(script_ + " stop " + quote(dir_));
+  }
   Cluster(const Cluster&) = delete;
   Cluster& operator=(const Cluster&) = delete;
 
   // Empty when the node is up and idle, else what went wrong.
   std::string start() {
-    for (const char* sub : {"state", "spool", "log", "results", "jobs"}) {
-      fs::create_directories(dir_ / sub);
-    }
-    if (!fs::exists("/run/munge")) {
-      fs::create_directories("/run/munge");
-      fs::permissions("/run/munge", fs::perms::owner_all | fs::perms::group_read |
-                                        fs::perms::group_exec | fs::perms::others_read |
-                                        fs::perms::others_exec);
-      madeRunMunge_ = true;
-    }
-    startWatchdog();
-
-    const fs::path key = dir_ / "munge.key";
-    if (runCommand("head -c 1024 /dev/urandom >" + quote(key) + " && chmod 600 " + quote(key))
-            .exitCode != 0) {
-      return "cannot write the munge key";
-    }
-    launched_.push_back(dir_ / "munged.pid");
-    const CliResult munged =
-        runCommand("munged --socket=" + quote(socket_) + " --key-file=" + quote(key) +
-                   " --log-file=" + quote(dir_ / "log/munged.log") + " --pid-file=" +
-                   quote(dir_ / "munged.pid") + " --seed-file=" + quote(dir_ / "munged.seed") +
-                   " </dev/null >" + quote(dir_ / "log/munged.out"));
-    if (munged.exitCode != 0) return "munged did not start: " + munged.out;
-    const CliResult cred = runCommand("timeout 10 munge -n -S " + quote(socket_) +
-                                      " | timeout 10 unmunge -S " + quote(socket_) + " >/dev/null");
-    if (cred.exitCode != 0) return "munge cannot encode and decode a credential: " + cred.out;
-
-    writeConf();
-    for (const char* daemon : {"slurmctld", "slurmd"}) {
-      launched_.push_back(dir_ / (std::string(daemon) + ".pid"));
-      const CliResult r =
-          runCommand(std::string("timeout 30 ") + daemon + " -f " + quote(conf_) + " </dev/null >" +
-                     quote(dir_ / "log" / (std::string(daemon) + ".out")));
-      if (r.exitCode != 0) {
-        return std::string(daemon) + " did not start: " + r.out +
-               tail(dir_ / "log" / (std::string(daemon) + ".log"));
-      }
-    }
-    if (!waitFor([&] { return slurm("sinfo -h -N -o %T").out.find("idle") == 0; }, 30s, 200ms)) {
-      return "the node did not come up idle within 30 s: " + slurm("sinfo -N").out +
-             tail(dir_ / "log/slurmctld.log") + tail(dir_ / "log/slurmd.log");
-    }
-    return "";
+    fs::create_directories(dir_ / "jobs");
+    started_ = true;
+    runCommand("setsid sh -c " +
+               quote("while kill -0 " + std::to_string(::getpid()) +
+                     " 2>/dev/null; do sleep 1; done; " + script_ + " stop " + quote(dir_)) +
+               " </dev/null >/dev/null 2>&1 &");
+    const CliResult r = runCommand("timeout 120 " + script_ + " start " + quote(dir_));
+    return r.exitCode == 0 ? "" : r.out;
   }
 
   // A Slurm client command against this cluster, bounded in time.
@@ -222,94 +143,11 @@ class Cluster {
         limit, 200ms);
   }
 
-  const fs::path& dir() const { return dir_; }
-
  private:
-  void writeConf() const {
-    const std::string host = shortHostname();
-    const auto [ctldPort, slurmdPort] = freePorts();
-    // The node as slurmd sees it (CPUs, sockets, cores, memory), so that it is not drained.
-    std::string node = runCommand("timeout 10 slurmd -C | head -n 1").out;
-    node = node.find("NodeName=") == 0 && node.find(' ') != std::string::npos
-               ? node.substr(node.find(' ') + 1)
-               : "CPUs=" + std::to_string(std::max(1u, std::thread::hardware_concurrency()));
-    if (!node.empty() && node.back() == '\n') node.pop_back();
-    const std::string d = dir_.string();
-    std::ofstream(conf_) << "ClusterName=wfsimtest\n"
-                         << "SlurmctldHost=" << host << "(127.0.0.1)\n"
-                         << "SlurmctldPort=" << ctldPort << "\nSlurmdPort=" << slurmdPort << "\n"
-                         << "AuthType=auth/munge\nCredType=cred/munge\n"
-                         << "AuthInfo=socket=" << socket_.string() << "\n"
-                         << "SlurmUser=root\nSlurmdUser=root\n"
-                         << "StateSaveLocation=" << d << "/state\n"
-                         << "SlurmdSpoolDir=" << d << "/spool\n"
-                         << "SlurmctldPidFile=" << d << "/slurmctld.pid\n"
-                         << "SlurmdPidFile=" << d << "/slurmd.pid\n"
-                         << "SlurmctldLogFile=" << d << "/log/slurmctld.log\n"
-                         << "SlurmdLogFile=" << d << "/log/slurmd.log\n"
-                         << "ProctrackType=proctrack/linuxproc\nTaskPlugin=task/none\n"
-                         << "JobAcctGatherType=jobacct_gather/none\n"
-                         << "AccountingStorageType=accounting_storage/none\n"
-                         << "MpiDefault=none\nSwitchType=switch/none\n"
-                         << "SelectType=select/cons_tres\nSelectTypeParameters=CR_CPU\n"
-                         << "SchedulerType=sched/builtin\nReturnToService=2\n"
-                         << "KillWait=2\nMinJobAge=300\nInactiveLimit=0\n"
-                         << "NodeName=" << host << " NodeAddr=127.0.0.1 " << node
-                         << " State=UNKNOWN\n"
-                         << "PartitionName=wfsim Nodes=" << host
-                         << " Default=YES MaxTime=INFINITE State=UP\n";
-  }
-
-  // Stops the daemons by their pid files once this process is gone, however it went.
-  void startWatchdog() const {
-    std::string kills;
-    for (const char* daemon : {"slurmd", "slurmctld", "munged"}) {
-      const std::string pidFile = quote(dir_ / (std::string(daemon) + ".pid"));
-      kills += "[ -s " + pidFile + " ] && kill $(cat " + pidFile + "); ";
-    }
-    runCommand("setsid sh -c " +
-               quote("while kill -0 " + std::to_string(::getpid()) +
-                     " 2>/dev/null; do sleep 1; done; " + kills + "rm -f " + quote(socket_)) +
-               " </dev/null >/dev/null 2>&1 &");
-  }
-
-  void stop() {
-    if (!launched_.empty() && fs::exists(conf_)) {
-      // No job outlives the cluster: cancel what is left, give it a few seconds to go.
-      const std::string ids = slurm("squeue -h -o %A").out;
-      if (ids.find_first_not_of(" \n") != std::string::npos) {
-        std::string list = ids;
-        std::replace(list.begin(), list.end(), '\n', ' ');
-        slurm("scancel " + list);
-        waitFor([&] { return slurm("squeue -h -o %A").out.empty(); }, 15s, 200ms);
-      }
-    }
-    // slurmd, slurmctld, munged: the reverse of the start.
-    for (auto it = launched_.rbegin(); it != launched_.rend(); ++it) {
-      const fs::path& pidFile = *it;
-      waitFor([&] { return fs::exists(pidFile); }, 3s);  // a daemon writes it just after forking
-      pid_t pid = 0;
-      std::ifstream(pidFile) >> pid;
-      if (pid <= 1 || !alive(pid)) continue;
-      ::kill(pid, SIGTERM);
-      if (!waitFor([&] { return !alive(pid); }, 10s)) {
-        std::cerr << "slurm test: " << pidFile << " (" << pid << ") ignored SIGTERM, killed\n";
-        ::kill(pid, SIGKILL);
-        waitFor([&] { return !alive(pid); }, 3s);
-      }
-    }
-    launched_.clear();
-    std::error_code ec;
-    fs::remove(socket_, ec);
-    fs::remove(socket_.string() + ".lock", ec);
-    if (madeRunMunge_) fs::remove("/run/munge", ec);  // only when empty
-  }
-
   fs::path dir_;
-  fs::path socket_;
   fs::path conf_;
-  std::vector<fs::path> launched_;  // pid files of the daemons started, in start order
-  bool madeRunMunge_ = false;
+  std::string script_ = quote(testing::sourceDir() / "tools/slurm/local-cluster");
+  bool started_ = false;
 };
 
 void expectSameSweep(const fs::path& merged, const fs::path& reference) {

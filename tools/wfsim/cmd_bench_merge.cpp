@@ -57,7 +57,8 @@ std::string mergeShards(const std::vector<fs::path>& files, const Sweep& sweep, 
 
   std::vector<std::optional<Found>> found(runs.size());
   std::vector<std::optional<std::size_t>> fileOfShard(static_cast<std::size_t>(shards));
-  std::string header;  // the first file's, with its newline
+  std::string header;                // the first file's, with its newline
+  std::vector<std::size_t> rowless;  // files without a complete row
   for (std::size_t fi = 0; fi < files.size(); ++fi) {
     const std::string name = files[fi].string();
     if (fs::is_directory(files[fi])) throw InputError(name, "is a folder, not a shard CSV");
@@ -66,6 +67,7 @@ std::string mergeShards(const std::vector<fs::path>& files, const Sweep& sweep, 
     std::string line;
     if (!std::getline(in, line) || in.eof()) {
       // Empty, or a torn header: the shard was interrupted before its first row.
+      rowless.push_back(fi);
       continue;
     }
     if (header.empty()) {
@@ -116,8 +118,8 @@ std::string mergeShards(const std::vector<fs::path>& files, const Sweep& sweep, 
       }
       slot = Found{fi, lineNo, line};
     }
+    if (!fileShard) rowless.push_back(fi);
   }
-  if (header.empty()) throw InputError("bench merge", "none of the files holds a header");
 
   // Every missing run, counted per shard, in one line.
   std::vector<std::size_t> missing(static_cast<std::size_t>(shards), 0);
@@ -148,10 +150,12 @@ std::string mergeShards(const std::vector<fs::path>& files, const Sweep& sweep, 
                   std::to_string(missing[s]) + " runs, the first " + runs[*firstMissing[s]].id();
       }
     }
+    for (std::size_t fi : rowless) report += "; " + files[fi].string() + " holds no row";
     throw InputError("bench merge", std::to_string(missingTotal) + " of " +
                                         std::to_string(runs.size()) + " runs missing: " + report);
   }
 
+  if (header.empty()) throw InputError("bench merge", "none of the files holds a header");
   std::string text = header;
   for (const std::optional<Found>& f : found) text += f->text + "\n";
   return text;
