@@ -2,6 +2,7 @@
 
 // Reading the results CSV back in the bench tests.
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -73,6 +74,10 @@ inline std::string deterministicPart(const CsvRow& r) {
     text += column + "=" + value + ";";
   }
   return text;
+}
+
+inline std::size_t countLines(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
 }
 
 inline std::string joined(const std::vector<std::string>& items, const std::string& sep = ",") {

@@ -7,6 +7,7 @@
 namespace wfsim {
 namespace {
 
+using testing::countLines;
 using testing::runWfsim;
 
 constexpr const char* kFlags =
@@ -14,16 +15,10 @@ constexpr const char* kFlags =
 constexpr std::size_t kRuns = 2 * 3 * 2;
 constexpr int kShards = 3;
 
-std::size_t countLines(const std::string& text) {
-  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-}
-
-// The sweep in one file, and the same sweep as kShards shard files.
+// The sweep as kShards shard files.
 class BenchMerge : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto r = runWfsim(std::string("bench ") + kFlags + " -o " + path("whole.csv"));
-    ASSERT_EQ(r.exitCode, 0) << r.out;
     for (int k = 1; k <= kShards; ++k) {
       const auto s = runWfsim(std::string("bench ") + kFlags + " --shard " + std::to_string(k) +
                               "/" + std::to_string(kShards) + " -o " + shard(k));
@@ -50,6 +45,8 @@ class BenchMerge : public ::testing::Test {
 // Shards given in any order come out as the one-process sweep: the same rows in run order, every
 // column but the timings equal; and the shard lines themselves are copied unchanged.
 TEST_F(BenchMerge, ShardsInAnyOrderGiveTheOneProcessSweep) {
+  const auto one = runWfsim(std::string("bench ") + kFlags + " -o " + path("whole.csv"));
+  ASSERT_EQ(one.exitCode, 0) << one.out;
   const auto r = merge(shard(3) + " " + shard(1) + " " + shard(2));
   ASSERT_EQ(r.exitCode, 0) << r.out;
   const testing::Csv merged = testing::readCsv(path("merged.csv"));
@@ -88,12 +85,11 @@ TEST_F(BenchMerge, MissingShardIsNamed) {
 TEST_F(BenchMerge, InterruptedShardIsNamedWithItsFirstMissingRun) {
   // Shard 2 as a killed task leaves it: its header and first row, half of the second row.
   const std::string text = testing::readText(shard(2));
+  const std::string lost = testing::runKey(testing::readCsv(shard(2)).rows[1]);
   const std::size_t second = text.find('\n', text.find('\n') + 1) + 1;
   testing::writeText(shard(2), text.substr(0, second + 10));
-  const testing::Csv whole = testing::readCsv(path("whole.csv"));
-  expectRejected(
-      merge(shard(1) + " " + shard(2) + " " + shard(3)),
-      shard(2) + " (shard 2/3) lacks 3 runs, the first " + testing::runKey(whole.rows[4]));
+  expectRejected(merge(shard(1) + " " + shard(2) + " " + shard(3)),
+                 shard(2) + " (shard 2/3) lacks 3 runs, the first " + lost);
 }
 
 TEST_F(BenchMerge, DuplicatedRowIsNamed) {
@@ -101,7 +97,7 @@ TEST_F(BenchMerge, DuplicatedRowIsNamed) {
   const std::size_t firstRow = text.find('\n') + 1;
   testing::writeText(shard(1),
                      text + text.substr(firstRow, text.find('\n', firstRow) + 1 - firstRow));
-  const std::string first = testing::runKey(testing::readCsv(path("whole.csv")).rows[0]);
+  const std::string first = testing::runKey(testing::readCsv(shard(1)).rows[0]);
   expectRejected(merge(shard(1) + " " + shard(2) + " " + shard(3)),
                  shard(1) + ":6: run " + first + " is duplicated: already in " + shard(1) + ":2");
   // The same file given twice.

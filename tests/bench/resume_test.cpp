@@ -8,15 +8,12 @@
 namespace wfsim {
 namespace {
 
+using testing::countLines;
 using testing::runWfsim;
 
 constexpr const char* kSweep =
     "bench --maps empty-64-64 --agents 8,12 --seeds 1-3 --algos naive,c-repair";
 constexpr std::size_t kRuns = 2 * 3 * 2;
-
-std::size_t countLines(const std::string& text) {
-  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-}
 
 // A second run over a finished sweep does nothing and leaves the file as it was.
 TEST(BenchResume, FinishedSweepIsSkipped) {

@@ -59,8 +59,7 @@ std::string tail(const fs::path& file, std::size_t chars = 1500) {
 
 // Complete lines of a file (a header and rows).
 std::size_t lineCount(const fs::path& file) {
-  const std::string text = testing::readText(file);
-  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+  return testing::countLines(testing::readText(file));
 }
 
 // What is missing to run the test; empty when the tools are there. Installs the packages when
@@ -213,7 +212,7 @@ TEST(Slurm, ArraySweepResumesAfterAKillAndMergesToTheOneProcessSweep) {
   const CliResult early = runCommand(merge);
   EXPECT_EQ(early.exitCode, 2) << early.out;
   EXPECT_NE(early.out.find("shard-2-of-4.csv (shard 2/4) lacks"), std::string::npos) << early.out;
-  EXPECT_EQ(std::count(early.out.begin(), early.out.end(), '\n'), 1) << early.out;
+  EXPECT_EQ(testing::countLines(early.out), 1u) << early.out;
   EXPECT_FALSE(fs::exists(dir / "sweep.csv"));
 
   // The same submission again: the finished shards return at once, task 2 does only the rest.
