@@ -49,8 +49,9 @@ if ! ln "$mine" "$record" 2>/dev/null; then
     fail "$results holds another sweep (its flags, in $record, differ from these); use a new folder"
 fi
 shards=$(head -n 1 "$record")
-[ "$SLURM_ARRAY_TASK_ID" -ge 1 ] && [ "$SLURM_ARRAY_TASK_ID" -le "$shards" ] ||
+if [ "$SLURM_ARRAY_TASK_ID" -lt 1 ] || [ "$SLURM_ARRAY_TASK_ID" -gt "$shards" ]; then
   fail "task $SLURM_ARRAY_TASK_ID is outside the $shards shards recorded in $record"
+fi
 
 "$wfsim" bench "$@" --shard "$SLURM_ARRAY_TASK_ID/$shards" --jobs "${SLURM_CPUS_PER_TASK:-1}" \
   -o "$results/shard-$SLURM_ARRAY_TASK_ID-of-$shards.csv"
