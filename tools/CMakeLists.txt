@@ -4,3 +4,15 @@ target_link_libraries(wfsim PRIVATE wfsim_planner wfsim_sim wfsim_render CLI11::
 # The binary lands at build/wfsim, where the README's commands call it.
 set_target_properties(wfsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_definitions(wfsim PRIVATE WFSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The `wfsim view` page, embedded in the binary as one string: the HTML file stays readable and
+# the written page needs nothing but the binary.
+set(WFSIM_VIEWER_PAGE ${CMAKE_CURRENT_SOURCE_DIR}/wfsim/view/viewer.html)
+set(WFSIM_VIEWER_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_page.hpp)
+add_custom_command(OUTPUT ${WFSIM_VIEWER_HEADER}
+  COMMAND ${CMAKE_COMMAND} -DIN=${WFSIM_VIEWER_PAGE} -DOUT=${WFSIM_VIEWER_HEADER}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/wfsim/view/embed.cmake
+  DEPENDS ${WFSIM_VIEWER_PAGE} ${CMAKE_CURRENT_SOURCE_DIR}/wfsim/view/embed.cmake
+  COMMENT "Embedding the viewer page")
+target_sources(wfsim PRIVATE ${WFSIM_VIEWER_HEADER})
+target_include_directories(wfsim PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

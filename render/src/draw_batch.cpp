@@ -120,6 +120,25 @@ void ShapeBatch::line(const Vec2& a, const Vec2& b, double width, Rgba color) {
   }
 }
 
+void LineBatch::line(const Vec2& a, const Vec2& b, Rgba color) {
+  vertices_.push_back(
+      {static_cast<float>(a.x()), static_cast<float>(a.y()), {color.r, color.g, color.b, color.a}});
+  vertices_.push_back(
+      {static_cast<float>(b.x()), static_cast<float>(b.y()), {color.r, color.g, color.b, color.a}});
+}
+
+void LineBatch::draw() const {
+  if (vertices_.empty()) return;
+  glLineWidth(1.0f);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(2, GL_FLOAT, sizeof(Vertex), &vertices_[0].x);
+  glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &vertices_[0].rgba[0]);
+  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(vertices_.size()));
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+}
+
 void ShapeBatch::draw() const {
   if (indices_.empty()) return;
   glEnableClientState(GL_VERTEX_ARRAY);

@@ -39,6 +39,22 @@ class ShapeBatch {
   std::vector<Vec2> cosSin_;  // scratch: the unit circle's vertices
 };
 
+// One-pixel aliased lines (GL_LINES): for faint paths at small scales, where llvmpipe draws them
+// several times faster than the anti-aliased triangles of ShapeBatch::line.
+class LineBatch {
+ public:
+  void clear() { vertices_.clear(); }
+  void line(const Vec2& a, const Vec2& b, Rgba color);
+  void draw() const;
+
+ private:
+  struct Vertex {
+    float x, y;
+    std::uint8_t rgba[4];
+  };
+  std::vector<Vertex> vertices_;
+};
+
 class TexturedBatch {
  public:
   void clear() { vertices_.clear(); }

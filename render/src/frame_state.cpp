@@ -1,6 +1,7 @@
 #include "wfsim/render/frame_state.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace wfsim::render {
 namespace {
@@ -26,6 +27,14 @@ double planEndTime(const Plan& plan) {
   double end = 0.0;
   for (const AgentPlan& a : plan.schedule) end = std::max(end, a.trajectory.endTime());
   return end;
+}
+
+double departureTime(const Trajectory& trajectory) {
+  const auto& pts = trajectory.points;
+  for (std::size_t k = 1; k < pts.size(); ++k) {
+    if (!samePlace(pts[k].p, pts.front().p)) return pts[k - 1].t;
+  }
+  return std::numeric_limits<double>::infinity();
 }
 
 FrameState frameStateAt(const Scenario& scenario, const Plan& plan, const sim::SimResult* contacts,
@@ -62,7 +71,7 @@ FrameState frameStateAt(const Scenario& scenario, const Plan& plan, const sim::S
     }
     if (t <= redUntil + kContactHold) {
       const double strength = t <= redUntil ? 1.0 : 1.0 - (t - redUntil) / kContactHold;
-      s.markers.push_back({c.position, strength});
+      s.markers.push_back({c.position, strength, c.a, c.b});
     }
   }
   return s;

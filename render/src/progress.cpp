@@ -15,8 +15,8 @@ std::string clock(double seconds) {
 
 }  // namespace
 
-ProgressBar::ProgressBar(long long total, bool enabled, std::FILE* out)
-    : total_(std::max(1LL, total)), enabled_(enabled), out_(out) {
+ProgressBar::ProgressBar(long long total, bool enabled, std::FILE* out, double logEvery)
+    : total_(std::max(1LL, total)), enabled_(enabled), out_(out), logEvery_(logEvery) {
   start_ = lastDraw_ = std::chrono::steady_clock::now();
 }
 
@@ -38,9 +38,28 @@ std::string ProgressBar::line(long long done, long long total, double seconds, i
   return text;
 }
 
+std::string ProgressBar::logLine(long long done, long long total, double seconds) {
+  total = std::max(1LL, total);
+  done = std::clamp(done, 0LL, total);
+  const double rate = seconds > 0.0 ? done / seconds : 0.0;
+  const std::string left = rate > 0.0 ? clock((total - done) / rate) : "?";
+  char text[160];
+  std::snprintf(text, sizeof text, "render: %lld/%lld frames (%.0f%%), %.1f fps, %s left", done,
+                total, 100.0 * done / total, rate, left.c_str());
+  return text;
+}
+
 void ProgressBar::update(long long done) {
-  if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
+  if (!enabled_) {
+    if (logEvery_ < 0.0 || done >= total_) return;
+    if (std::chrono::duration<double>(now - lastDraw_).count() < logEvery_) return;
+    lastDraw_ = now;
+    const double seconds = std::chrono::duration<double>(now - start_).count();
+    std::fprintf(out_, "%s\n", logLine(done, total_, seconds).c_str());
+    std::fflush(out_);
+    return;
+  }
   if (done < total_ && drawn_ && now - lastDraw_ < std::chrono::milliseconds(100)) return;
   lastDraw_ = now;
   const double seconds = std::chrono::duration<double>(now - start_).count();

@@ -16,6 +16,7 @@ namespace wfsim::render {
 namespace {
 
 constexpr long long kMaxFrames = 1000000;
+constexpr double kLogEvery = 5.0;  // seconds between progress log lines off a terminal
 
 double endOf(const Plan& plan, const RenderOptions& o) {
   return o.to < 0.0 ? planEndTime(plan) : o.to;
@@ -47,7 +48,7 @@ long long frameCount(const Plan& plan, const RenderOptions& o) {
 void renderStill(const Scenario& scenario, const Plan& plan, const sim::SimResult* contacts,
                  double t, const RenderOptions& options, const std::filesystem::path& png) {
   if (!std::isfinite(t)) throw InputError("--at", "must be a finite time");
-  FrameRenderer renderer(scenario, plan, contacts, options.width, options.height);
+  FrameRenderer renderer(scenario, plan, contacts, options.width, options.height, options.view);
   writePng(png, renderer.render(t), renderer.width(), renderer.height());
 }
 
@@ -63,7 +64,7 @@ RenderSummary renderVideo(const Scenario& scenario, const Plan& plan,
   const int width = folder ? options.width : options.width & ~1;
   const int height = folder ? options.height : options.height & ~1;
   const auto start = std::chrono::steady_clock::now();
-  FrameRenderer renderer(scenario, plan, contacts, width, height);
+  FrameRenderer renderer(scenario, plan, contacts, width, height, options.view);
   std::unique_ptr<VideoEncoder> encoder;
   AsyncFrameWriter::Sink sink;
   if (folder) {
@@ -81,7 +82,7 @@ RenderSummary renderVideo(const Scenario& scenario, const Plan& plan,
   }
   // Destroyed before the encoder: an early exit stops the writer thread, then ffmpeg.
   AsyncFrameWriter writer(static_cast<std::size_t>(width) * height * 4, std::move(sink));
-  ProgressBar bar(frames, options.progress);
+  ProgressBar bar(frames, options.progress, stderr, options.progressLog ? kLogEvery : -1.0);
   for (long long k = 0; k < frames; ++k) {
     const double t = options.from + static_cast<double>(k) * options.speed / options.fps;
     writer.put(renderer.render(t));

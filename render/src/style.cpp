@@ -1,5 +1,6 @@
 #include "wfsim/render/style.hpp"
 
+#include <cctype>
 #include <cmath>
 
 namespace wfsim::render {
@@ -38,6 +39,14 @@ Rgba robotColor(int i) {
   const double saturation = (i % 3 == 0) ? 0.80 : (i % 3 == 1 ? 0.60 : 0.70);
   const double value = (i % 2 == 0) ? 0.92 : 0.76;
   return fromHsv(hue, saturation, value);
+}
+
+std::string robotLabel(const std::string& name, int index) {
+  std::size_t digits = name.size();
+  while (digits > 0 && std::isdigit(static_cast<unsigned char>(name[digits - 1]))) --digits;
+  if (digits < name.size()) return name.substr(digits);
+  if (name.empty()) return std::to_string(index);
+  return name.substr(0, 8);
 }
 
 }  // namespace wfsim::render

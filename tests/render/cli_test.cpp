@@ -93,5 +93,49 @@ TEST_F(RenderCli, BadOptionsAreOneLineAndExitTwo) {
   EXPECT_FALSE(std::filesystem::exists(dir / "a.png"));
 }
 
+TEST_F(RenderCli, ZoomFollowAndFittedSize) {
+  // The 10x6 map: a fitted frame is as wide as the map needs, not 1280.
+  auto r = testing::runWfsim("render s.yaml p.yaml --at 2 -o fit.png", dir.path().string());
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const render::Image fit = render::readPng(dir / "fit.png");
+  EXPECT_EQ(fit.height, 720);
+  EXPECT_LT(fit.width, 1280);
+  EXPECT_GE(fit.width, 720);
+  r = testing::runWfsim("render s.yaml p.yaml --at 2 --zoom 0:2:5:5 -o zoom.png",
+                        dir.path().string());
+  EXPECT_EQ(r.exitCode, 0) << r.out;
+  r = testing::runWfsim("render s.yaml p.yaml --at 2 --follow agent1 --size 320x240 -o f.png",
+                        dir.path().string());
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  // agent1 at t = 2 leaves (1, 1): in the centre of the frame.
+  const render::Image f = render::readPng(dir / "f.png");
+  const int band = render::bandHeight(240);
+  EXPECT_PRED3(render::near, f.at(160, band + (240 - 2 * band) / 2), render::robotColor(1), 0);
+}
+
+TEST_F(RenderCli, BadZoomFollowOrOutputIsOneLineAndExitTwo) {
+  for (const std::string args :
+       {"--at 1 --zoom 0:0:10:5 -o a.png", "--at 1 --zoom 5:0:2:3 -o a.png",
+        "--at 1 --zoom 1:2:3 -o a.png", "--at 1 --follow nobody -o a.png",
+        "--at 1 --follow 7 -o a.png", "--at 1 -o no/such/folder/a.png",
+        "--to 1 --zoom -1:0:3:3 -o a/"}) {
+    const auto r = testing::runWfsim("render s.yaml p.yaml " + args, dir.path().string());
+    EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.out;
+    EXPECT_EQ(lines(r.out), 1) << args << "\n" << r.out;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "a.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "a"));
+}
+
+TEST_F(RenderCli, OffATerminalProgressIsLogLines) {
+  // popen's pipe is no terminal: no carriage-return bar, log lines instead (the first after a
+  // few seconds, so a short video may print none).
+  const auto r = testing::runWfsim("render s.yaml p.yaml --size 64x48 --fps 10 -o frames/",
+                                   dir.path().string());
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_EQ(r.out.find('\r'), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("wrote frames/"), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace wfsim

@@ -65,13 +65,19 @@ TEST(FrameState, ContactTurnsBothRobotsRedAndLeavesAFadingMarker) {
   ASSERT_EQ(during.markers.size(), 1u);
   EXPECT_DOUBLE_EQ(during.markers[0].strength, 1.0);
   EXPECT_TRUE(during.markers[0].position.isApprox(Vec2(2.5, 2.5)));
+  EXPECT_EQ(during.markers[0].a, 0);  // the pair, for its names over the marker
+  EXPECT_EQ(during.markers[0].b, 1);
   EXPECT_EQ(during.contactsSoFar, 1);
 
   const FrameState after = frameStateAt(s, p, &r, 3.0 + 0.5 * kContactHold);
   EXPECT_FALSE(after.robots[0].inContact);
   ASSERT_EQ(after.markers.size(), 1u);  // the marker stays a moment, fading
   EXPECT_NEAR(after.markers[0].strength, 0.5, 1e-9);
-  EXPECT_TRUE(frameStateAt(s, p, &r, 3.1 + kContactHold).markers.empty());
+  // Gone after kContactHold; only the wall contact's marker (begun at 6.0) may remain.
+  for (const ContactMarker& m : frameStateAt(s, p, &r, 3.1 + kContactHold).markers) {
+    EXPECT_EQ(m.b, -1);
+  }
+  EXPECT_TRUE(frameStateAt(s, p, &r, 6.3 + kContactHold).markers.empty());
 
   // A one-sample wall contact still shows for kMinContactShow.
   const FrameState wallHit = frameStateAt(s, p, &r, 6.0 + 0.5 * kMinContactShow);

@@ -30,9 +30,12 @@ TEST_F(Still, CellsHaveTheirColours) {
   // Rows are not flipped: the wall spans rows 1..3, row 4 below it is free.
   EXPECT_PRED3(near, pixelAt(img, v, Vec2(4, 1)), kBlockedColor, 0);
   EXPECT_PRED3(near, pixelAt(img, v, Vec2(4, 4.35)), kFreeColor, 0);
-  // Once robot 1 has left, its start cell shows dark blue (off the path line through it).
+  // Robot 1 waits on its start until t = 2: dark blue around it; once it has left, toned down.
+  EXPECT_PRED3(near, pixelAt(img, v, Vec2(1.45, 1.45)), kStartColor, 0);
   const Image later = r.renderImage(5.0);
-  EXPECT_PRED3(near, pixelAt(later, v, Vec2(1, 1.35)), kStartColor, 0);
+  EXPECT_PRED3(near, pixelAt(later, v, Vec2(1, 1.35)), kStartUsedColor, 0);
+  EXPECT_PRED3(near, pixelAt(later, v, Vec2(3.45, 1.45)), kGoalUsedColor, 0);  // robot 1 is home
+  EXPECT_PRED3(near, pixelAt(later, v, Vec2(8.45, 4.45)), kGoalColor, 0);      // robot 0 is not
 }
 
 TEST_F(Still, TheViewFitsTheMapWithAMargin) {
@@ -101,7 +104,7 @@ TEST_F(Still, WaitingRobotIsRingedAndLabelsAndStatusAreDrawn) {
   EXPECT_GE(statusPixels, 100);
 }
 
-TEST_F(Still, AContactTurnsTheRobotRedAndMarksThePoint) {
+TEST_F(Still, AContactOutlinesTheRobotAndMarksThePointLargerThanARobot) {
   sim::SimResult contacts;
   sim::ContactRecord c;
   c.start = 2.0;
@@ -113,21 +116,60 @@ TEST_F(Still, AContactTurnsTheRobotRedAndMarksThePoint) {
   contacts.contacts.push_back(c);
   FrameRenderer r(scenario, plan, &contacts, 400, 300);
   const ViewTransform& v = r.view();
+  const double s = v.scale;
+  const double radius = scenario.agents[0].radius * s;
+  // The red outline: a band outside the disc, left of it (clear of the label).
+  const double band = radius + 0.5 + 0.5 * (0.5 * std::max(1.5, 0.1 * s) + std::max(2.5, 0.16 * s));
+  auto leftOf = [&](const Image& img, const Vec2& p, double d) {
+    const Vec2 q = v.toPixel(p);
+    return img.at(static_cast<int>(q.x() - d), static_cast<int>(q.y()));
+  };
+  const double size = std::max(14.0, 3.2 * radius), w = std::max(2.0, 0.1 * s);
+  const Vec2 ring = v.toPixel(Vec2(6.0, 2.0)) + Vec2(size - 0.5 * w, 0);
+  auto ringAt = [&](const Image& img) {
+    return img.at(static_cast<int>(ring.x()), static_cast<int>(ring.y()));
+  };
   const Image before = r.renderImage(1.5);
   EXPECT_PRED3(near, pixelAt(before, v, Vec2(2.5, 4)), robotColor(0), 0);
-  EXPECT_PRED3(near, pixelAt(before, v, Vec2(6.0, 2.0) + Vec2(0.28, 0)), kFreeColor, 0);
+  EXPECT_PRED3(near, ringAt(before), kFreeColor, 0);
   const Image during = r.renderImage(2.5);
-  EXPECT_PRED3(near, pixelAt(during, v, Vec2(3.5, 4)), kContactColor, 0);
-  // The marker: a red ring of radius 0.28 cells around the contact point (its inside edge).
-  const Vec2 ring = v.toPixel(Vec2(6.0, 2.0)) + Vec2(0.28 * v.scale - 1.5, 0);
-  EXPECT_PRED3(near, during.at(static_cast<int>(ring.x()), static_cast<int>(ring.y())),
-               kContactColor, 40);
-  // After the contact the robot has its colour back while the marker fades.
+  // The robot keeps its colour (no red disc hides it) and is outlined in red.
+  EXPECT_PRED3(near, pixelAt(during, v, Vec2(3.5, 4)), robotColor(0), 0);
+  EXPECT_PRED3(near, leftOf(during, Vec2(3.5, 4), band), kContactColor, 8);
+  // The marker: a red ring larger than the robot around the contact point.
+  EXPECT_GT(size, 2.0 * radius);
+  EXPECT_PRED3(near, ringAt(during), kContactColor, 40);
+  // The pair's names over the marker, in red.
+  int named = 0;
+  const Vec2 m = v.toPixel(Vec2(6.0, 2.0));
+  for (int y = static_cast<int>(m.y() - 1.7 * size - 20); y < m.y() - size; ++y) {
+    for (int x = static_cast<int>(m.x() - 60); x < m.x() + 60; ++x) {
+      if (x >= 0 && y >= 0 && x < during.width) named += near(during.at(x, y), kContactColor, 0);
+    }
+  }
+  EXPECT_GE(named, 20);
+  // After the contact the outline is gone while the marker fades.
   const Image after = r.renderImage(3.5);
   EXPECT_PRED3(near, pixelAt(after, v, Vec2(4.5, 4)), robotColor(0), 0);
-  const Rgba faded = after.at(static_cast<int>(ring.x()), static_cast<int>(ring.y()));
-  EXPECT_FALSE(near(faded, kFreeColor, 3));
-  EXPECT_FALSE(near(faded, kContactColor, 3));
+  EXPECT_FALSE(near(leftOf(after, Vec2(4.5, 4), band), kContactColor, 60));
+  EXPECT_FALSE(near(ringAt(after), kFreeColor, 3));
+  EXPECT_FALSE(near(ringAt(after), kContactColor, 3));
+  // Long after, the marker is gone, but the contact list in the status corner stays.
+  const Image late = r.renderImage(6.9);
+  EXPECT_PRED3(near, ringAt(late), kFreeColor, 0);
+  int listed = 0;
+  for (int y = 0; y < late.height / 3; ++y) {
+    for (int x = late.width / 2; x < late.width; ++x)
+      listed += near(late.at(x, y), kContactColor, 0);
+  }
+  EXPECT_GE(listed, 30);
+  int listedBefore = 0;
+  for (int y = 0; y < before.height / 3; ++y) {
+    for (int x = before.width / 2; x < before.width; ++x) {
+      listedBefore += near(before.at(x, y), kContactColor, 0);
+    }
+  }
+  EXPECT_EQ(listedBefore, 0);
 }
 
 TEST_F(Still, BadInputIsRefused) {
@@ -156,8 +198,9 @@ TEST(StillLarge, AMapBiggerThanTheFrameStillFitsWithSubPixelRobots) {
   EXPECT_LT(r.view().scale, 1.0);
   const Image img = r.renderImage(100.0);
   EXPECT_PRED3(near, pixelAt(img, r.view(), Vec2(300, 390)), kFreeColor, 0);
-  // Robot a's start: a cell under a pixel, so start colour and path line blend there.
-  EXPECT_FALSE(near(pixelAt(img, r.view(), Vec2(10, 10)), kFreeColor, 10));
+  // Robot a, under a pixel across, and its path ahead still show where it is at t = 100.
+  EXPECT_FALSE(
+      near(pixelAt(img, r.view(), p.schedule[0].trajectory.positionAt(100.0)), kFreeColor, 10));
 }
 
 }  // namespace

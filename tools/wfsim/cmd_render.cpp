@@ -21,6 +21,31 @@ void parseSize(const std::string& text, render::RenderOptions& o) {
   o.height = h;
 }
 
+// "X0:Y0:X1:Y1" -> the cells X0..X1 x Y0..Y1 of the map.
+render::Region parseZoom(const std::string& text, const GridMap& map) {
+  double v[4];
+  char c[3] = {}, extra = 0;
+  if (std::sscanf(text.c_str(), "%lf%c%lf%c%lf%c%lf%c", &v[0], &c[0], &v[1], &c[1], &v[2], &c[2],
+                  &v[3], &extra) != 7 ||
+      c[0] != ':' || c[1] != ':' || c[2] != ':') {
+    throw InputError("--zoom",
+                     "expected X0:Y0:X1:Y1 (cells) such as 10:5:40:25, got '" + text + "'");
+  }
+  return render::cellRegion(map, v[0], v[1], v[2], v[3]);
+}
+
+// An agent by name, or by index when no agent has that name.
+int findAgent(const Scenario& s, const std::string& name, const std::string& file) {
+  for (std::size_t i = 0; i < s.agents.size(); ++i) {
+    if (s.agents[i].name == name) return static_cast<int>(i);
+  }
+  if (!name.empty() && name.find_first_not_of("0123456789") == std::string::npos &&
+      name.size() < 9 && std::stoi(name) < static_cast<int>(s.agents.size())) {
+    return std::stoi(name);
+  }
+  throw InputError("--follow", "no agent '" + name + "' in " + file);
+}
+
 }  // namespace
 
 void addRenderCommand(CLI::App& app, Registry& registry) {
@@ -29,7 +54,9 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
     std::string plan;
     std::string sim;
     std::string out;
-    std::string size = "1280x720";
+    std::string size;
+    std::string zoom;
+    std::string follow;
     std::optional<double> at;
     render::RenderOptions render;
   };
@@ -45,14 +72,21 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
       ->required();
   sub->add_option("--at", opt->at, "Render the one frame at this time (seconds) to a PNG");
   sub->add_option("--fps", opt->render.fps, "Frames per second of video")->capture_default_str();
-  sub->add_option("--size", opt->size, "Frame size WIDTHxHEIGHT")->capture_default_str();
+  sub->add_option("--size", opt->size,
+                  "Frame size WIDTHxHEIGHT (default: within 1280x720, fitted to the map's or the "
+                  "zoomed region's aspect)");
+  sub->add_option("--zoom,--crop", opt->zoom,
+                  "Render only the cells X0..X1 x Y0..Y1 of the map, given as X0:Y0:X1:Y1; with "
+                  "--follow, the window's size");
+  sub->add_option("--follow", opt->follow,
+                  "Keep this agent (name, or index) centred and highlighted, its path ahead bold");
   sub->add_option("--speed", opt->render.speed, "Simulated seconds per video second")
       ->capture_default_str();
   sub->add_option("--from", opt->render.from, "First frame's time (seconds)")
       ->capture_default_str();
   sub->add_option("--to", opt->render.to, "Last frame's time (seconds; default: the plan's end)");
   registry.add(sub, [opt] {
-    parseSize(opt->size, opt->render);
+    if (!opt->size.empty()) parseSize(opt->size, opt->render);
     const std::filesystem::path out = opt->out;
     const bool still = opt->at.has_value();
     if (still && out.extension() != ".png") {
@@ -75,6 +109,16 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
       }
     }
     const sim::SimResult* c = contacts ? &*contacts : nullptr;
+    if (!opt->zoom.empty()) opt->render.view.zoom = parseZoom(opt->zoom, s.map);
+    if (!opt->follow.empty()) opt->render.view.follow = findAgent(s, opt->follow, opt->scenario);
+    if (opt->size.empty()) {
+      // Fitted to what is shown, so no half of the frame is empty canvas.
+      const render::Region shown = opt->render.view.zoom.value_or(render::mapRegion(s.map));
+      render::fittedFrameSize(opt->render.view.follow >= 0 && !opt->render.view.zoom
+                                  ? render::Region{0, 0, 16, 9}
+                                  : shown,
+                              1280, 720, 720, opt->render.width, opt->render.height);
+    }
     if (still) {
       render::renderStill(s, plan, c, *opt->at, opt->render, out);
       std::cout << "wrote " << opt->out << " (" << opt->render.width << "x" << opt->render.height
@@ -82,6 +126,7 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
       return kExitOk;
     }
     opt->render.progress = stderrIsTerminal();
+    opt->render.progressLog = !opt->render.progress;
     const render::RenderSummary r = render::renderVideo(s, plan, c, opt->render, out);
     char rate[32];
     std::snprintf(rate, sizeof rate, "%.1f", r.fps());

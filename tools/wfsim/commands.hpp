@@ -23,6 +23,7 @@ void addValidateCommand(CLI::App& app, Registry& registry);
 void addPlanCommand(CLI::App& app, Registry& registry);
 void addSimulateCommand(CLI::App& app, Registry& registry);
 void addRenderCommand(CLI::App& app, Registry& registry);
+void addViewCommand(CLI::App& app, Registry& registry);
 void addBenchCommand(CLI::App& app, Registry& registry);
 void addDemoCommand(CLI::App& app, Registry& registry);
 

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   cli::addValidateCommand(app, registry);
   cli::addSimulateCommand(app, registry);
   cli::addRenderCommand(app, registry);
+  cli::addViewCommand(app, registry);
   cli::addBenchCommand(app, registry);
   cli::addDemoCommand(app, registry);
   try {

@@ -8,8 +8,9 @@
 
 namespace wfsim::render {
 
-// A contact marker stays this long after its contact ends, fading out.
-inline constexpr double kContactHold = 1.5;
+// A contact marker stays this long after its contact ends, fading out (the status corner's list
+// keeps every contact for the rest of the video).
+inline constexpr double kContactHold = 3.0;
 // Even a contact of one physics step keeps the robots red this long, so a video shows it.
 inline constexpr double kMinContactShow = 0.25;
 
@@ -18,11 +19,14 @@ struct RobotState {
   bool waiting = false;   // resting before its goal
   bool finished = false;  // at its goal for good
   bool inContact = false;
+  int heldBy = -1;  // the robot it waits for under ordered execution, or -1
 };
 
 struct ContactMarker {
   Vec2 position = Vec2::Zero();
   double strength = 1.0;  // 1 during the contact, fading to 0 over kContactHold
+  int a = -1;             // the robots in contact; b is -1 for a wall
+  int b = -1;
 };
 
 // What one frame shows; no GL involved, so it is tested on its own.
@@ -44,5 +48,9 @@ bool waitingAt(const Trajectory& trajectory, double t);
 
 // The last waypoint time over the plan: where a video ends by default.
 double planEndTime(const Plan& plan);
+
+// When the trajectory first leaves its first position (infinity if it never moves): its start is
+// used from then on.
+double departureTime(const Trajectory& trajectory);
 
 }  // namespace wfsim::render

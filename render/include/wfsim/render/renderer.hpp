@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "wfsim/plan.hpp"
+#include "wfsim/render/view.hpp"
 #include "wfsim/scenario.hpp"
 #include "wfsim/sim/simulator.hpp"
 
@@ -14,10 +15,12 @@ struct RenderOptions {
   int width = 1280;  // rounded down to even for video
   int height = 720;
   double fps = 30.0;
-  double speed = 1.0;     // simulated seconds per video second
-  double from = 0.0;      // first frame's time
-  double to = -1.0;       // last frame's time at most; negative: the plan's end
-  bool progress = false;  // draw a progress bar on stderr (pass "stderr is a terminal")
+  double speed = 1.0;        // simulated seconds per video second
+  double from = 0.0;         // first frame's time
+  double to = -1.0;          // last frame's time at most; negative: the plan's end
+  bool progress = false;     // draw a progress bar on stderr (pass "stderr is a terminal")
+  bool progressLog = false;  // otherwise a log line on stderr every few seconds
+  ViewOptions view;          // --zoom, --follow
 };
 
 struct RenderSummary {
