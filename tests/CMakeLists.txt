@@ -24,3 +24,9 @@ wfsim_suite(ecbs wfsim_planner)
 wfsim_suite(sim wfsim_sim wfsim_planner)
 wfsim_suite(render wfsim_render wfsim_sim wfsim_planner)
 wfsim_suite(bench wfsim_planner)
+# Browser tests of the `wfsim view` page, in the plain tree only: they drive an external program
+# (headless Chromium, about 15 s) whose run the sanitizers do not reach; the page's writer is
+# tested in both trees by the render suite.
+if(NOT WFSIM_SANITIZE)
+  wfsim_suite(view wfsim_render wfsim_sim wfsim_planner)
+endif()
