@@ -139,3 +139,38 @@ TEST_F(RenderCli, OffATerminalProgressIsLogLines) {
 
 }  // namespace
 }  // namespace wfsim
+
+namespace wfsim {
+namespace {
+
+// `wfsim view` without a browser (the view suite opens the page in Chromium): here in both build
+// trees, so the sanitizers see the page's writer.
+TEST(ViewCli, WritesOneSelfContainedPageOrOneLineAndExitTwo) {
+  testing::TempDir dir;
+  {
+    std::ofstream out(dir / "s.yaml");
+    writeScenarioYaml(out, testing::smallScenario());
+  }
+  Plan plan = testing::smallPlan();
+  plan.schedule[0].name = "agent0";
+  writePlanFile(dir / "p.yaml", plan);
+  auto r = testing::runWfsim("view s.yaml p.yaml -o run.html", dir.path().string());
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  std::ifstream in(dir / "run.html");
+  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(page.find("/*WFSIM_DATA*/"), std::string::npos);  // the data went in
+  EXPECT_NE(page.find("\"name\":\"agent1\""), std::string::npos);
+  EXPECT_NE(page.find("\"wp\":[1,1,0,1,1,2,3,1,4]"), std::string::npos);  // robot 1's waypoints
+  // Nothing fetched from the network: no URL, no external script or style.
+  EXPECT_EQ(page.find("http://"), std::string::npos);
+  EXPECT_EQ(page.find("https://"), std::string::npos);
+  EXPECT_EQ(page.find("src="), std::string::npos);
+  for (const std::string args : {"-o no/such/folder/run.html", "-o run.html --sim missing.yaml"}) {
+    r = testing::runWfsim("view s.yaml p.yaml " + args, dir.path().string());
+    EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << "\n" << r.out;
+  }
+}
+
+}  // namespace
+}  // namespace wfsim
