@@ -77,6 +77,21 @@ TEST(Plot, DrawsTheFigureOfABenchCsv) {
   const std::string bytes = testing::readText(png);
   ASSERT_GT(bytes.size(), 8u);
   EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  // The naive planner has a panel of its own; --no-naive leaves it out, one panel narrower.
+  const std::string without = (dir / "without.png").string();
+  const auto n = runPlot((dir / "s1.csv").string() + " " + (dir / "s2.csv").string() +
+                         " --no-naive -o " + without);
+  ASSERT_EQ(n.exitCode, 0) << n.out;
+  auto pngWidth = [](const std::string& b) {
+    return (static_cast<unsigned char>(b[16]) << 24) | (static_cast<unsigned char>(b[17]) << 16) |
+           (static_cast<unsigned char>(b[18]) << 8) | static_cast<unsigned char>(b[19]);
+  };
+  const std::string narrow = testing::readText(without);
+  ASSERT_GT(narrow.size(), 24u);
+  EXPECT_NEAR(static_cast<double>(pngWidth(narrow)) / pngWidth(bytes), 4.0 / 5.0, 0.02);
+  const auto onlyNaive = runPlot((dir / "s1.csv").string() + " " + (dir / "s2.csv").string() +
+                                 " --algos naive --no-naive -o " + without);
+  EXPECT_EQ(onlyNaive.exitCode, 2) << onlyNaive.out;
 }
 
 std::string withAlgorithm(std::string line, const std::string& algorithm) {
