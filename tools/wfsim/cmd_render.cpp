@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "run_files.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/render/renderer.hpp"
 #include "wfsim/sim/simulator.hpp"
@@ -95,20 +96,10 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
     if (!still && out.extension() == ".png") {
       throw InputError("-o", "a video is OUT.mp4 or DIR/; give --at T for one PNG");
     }
-    const Scenario s = loadScenario(opt->scenario);
-    Plan plan = readPlanFile(opt->plan);
-    matchScheduleToScenario(plan, s, opt->plan);
-    std::optional<sim::SimResult> contacts;
-    if (!opt->sim.empty()) {
-      contacts = sim::readSimResultFile(opt->sim, s);
-      // Draw the robots where the run moved them: its delays and slowdowns applied.
-      if (!contacts->delays.empty() || contacts->slowdown) {
-        plan = sim::executedReference(plan, *contacts);
-        std::cout << "drawing the executed motion: " << contacts->delays.size() << " delay(s)"
-                  << (contacts->slowdown ? " and a slowdown" : "") << " from " << opt->sim << "\n";
-      }
-    }
-    const sim::SimResult* c = contacts ? &*contacts : nullptr;
+    const ShownRun run = loadShownRun(opt->scenario, opt->plan, opt->sim, &std::cout);
+    const Scenario& s = run.scenario;
+    const Plan& plan = run.plan;
+    const sim::SimResult* c = run.contacts();
     if (!opt->zoom.empty()) opt->render.view.zoom = parseZoom(opt->zoom, s.map);
     if (!opt->follow.empty()) opt->render.view.follow = findAgent(s, opt->follow, opt->scenario);
     if (opt->size.empty()) {

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "run_files.hpp"
 #include "viewer_page.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/plan.hpp"
@@ -115,18 +116,11 @@ void addViewCommand(CLI::App& app, Registry& registry) {
                   "slowdowns applied to the motion");
   sub->add_option("-o,--out", opt->out, "The page to write, e.g. run.html")->required();
   registry.add(sub, [opt] {
-    const Scenario s = loadScenario(opt->scenario);
-    Plan plan = readPlanFile(opt->plan);
-    matchScheduleToScenario(plan, s, opt->plan);
-    std::optional<sim::SimResult> result;
-    if (!opt->sim.empty()) {
-      result = sim::readSimResultFile(opt->sim, s);
-      if (!result->delays.empty() || result->slowdown) {
-        plan = sim::executedReference(plan, *result);
-      }
-    }
+    const ShownRun run = loadShownRun(opt->scenario, opt->plan, opt->sim, nullptr);
+    const Scenario& s = run.scenario;
+    const std::optional<sim::SimResult>& result = run.result;
     const std::string title = opt->plan + (opt->sim.empty() ? "" : " + " + opt->sim);
-    const std::string data = viewerData(s, plan, result ? &*result : nullptr, title);
+    const std::string data = viewerData(s, run.plan, run.contacts(), title);
     std::string page = kViewerPage;
     const std::string marker = "/*WFSIM_DATA*/null";
     const std::size_t at = page.find(marker);
