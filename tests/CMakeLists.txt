@@ -30,3 +30,9 @@ wfsim_suite(bench wfsim_planner)
 if(NOT WFSIM_SANITIZE)
   wfsim_suite(slurm)
 endif()
+# Browser tests of the `wfsim view` page, in the plain tree only: they drive an external program
+# (headless Chromium, about 15 s) whose run the sanitizers do not reach; the page's writer is
+# tested in both trees by the render suite.
+if(NOT WFSIM_SANITIZE)
+  wfsim_suite(view wfsim_render wfsim_sim wfsim_planner)
+endif()
