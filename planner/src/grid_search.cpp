@@ -109,6 +109,21 @@ bool discLineOfSight(const GridMap& map, const Vec2& a, const Vec2& b, double r,
   return clear;
 }
 
+bool discLineOfSightAmongDiscs(const GridMap& map, const Vec2& a, const Vec2& b, double r,
+                               const std::vector<std::uint8_t>& occupied, double occupantRadius) {
+  bool clear = true;
+  const double clearance = r + occupantRadius;
+  forEachCellNearSegment(a, b, r + std::max(0.0, occupantRadius - 0.5), [&](Cell c) {
+    if (map.blocked(c)) {
+      clear = r - segmentSquareDistance(a, b, centerOf(c)) <= kPlanningTolerance;
+    } else if (occupied[map.index(c)]) {
+      clear = clearance - std::sqrt(pointSegmentDistance2(centerOf(c), a, b)) <= kPlanningTolerance;
+    }
+    return !clear;
+  });
+  return clear;
+}
+
 GridSearch::GridSearch(const GridMap& map)
     : map_(map),
       g_(map.cellCount(), 0.0),
@@ -121,11 +136,14 @@ namespace {
 struct OpenNode {
   double f;
   double g;
+  double offLine;  // distance from the straight start-goal line, times its length
   int cell;
   bool operator<(const OpenNode& o) const {
-    // Min-heap on f; ties broken towards larger g (deeper nodes), then by cell for determinism.
+    // Min-heap on f; ties broken towards larger g (deeper nodes), then towards the straight
+    // start-goal line, then by cell for determinism.
     if (f != o.f) return f > o.f;
     if (g != o.g) return g < o.g;
+    if (offLine != o.offLine) return offLine > o.offLine;
     return cell > o.cell;
   }
 };
@@ -134,13 +152,14 @@ struct OpenNode {
 
 std::vector<Cell> GridSearch::aStar(Cell start, Cell goal,
                                     const std::vector<std::uint8_t>* extraBlocked) {
-  return thetaStar(start, goal, -1.0, extraBlocked);
+  return thetaStar(start, goal, -1.0, extraBlocked, -1.0);
 }
 
 // radius < 0 selects plain 4-connected A*; otherwise Lazy Theta* (Nash et al. 2010): a generated
 // cell takes its parent's parent on trust, and the line of sight is checked once, on expansion.
 std::vector<Cell> GridSearch::thetaStar(Cell start, Cell goal, double radius,
-                                        const std::vector<std::uint8_t>* extraBlocked) {
+                                        const std::vector<std::uint8_t>* extraBlocked,
+                                        double occupantRadius) {
   ++run_;
   const bool anyAngle = radius >= 0.0;
   auto blockedCell = [&](Cell c) {
@@ -164,12 +183,18 @@ std::vector<Cell> GridSearch::thetaStar(Cell start, Cell goal, double radius,
   auto distance = [&](int i, int j) {
     return (centerOf(map_.cellAt(i)) - centerOf(map_.cellAt(j))).norm();
   };
+  const Vec2 startP = centerOf(start), line = goalP - startP;
+  auto offLine = [&](Cell c) {
+    if (anyAngle) return 0.0;  // f rarely ties with the Euclidean heuristic
+    const Vec2 d = centerOf(c) - startP;
+    return std::abs(line.x() * d.y() - line.y() * d.x());
+  };
   std::priority_queue<OpenNode> open;
   const int s = map_.index(start), t = map_.index(goal);
   touch(s);
   g_[s] = 0.0;
   parent_[s] = s;
-  open.push({h(start), 0.0, s});
+  open.push({h(start), 0.0, 0.0, s});
   while (!open.empty()) {
     const OpenNode n = open.top();
     open.pop();
@@ -179,8 +204,13 @@ std::vector<Cell> GridSearch::thetaStar(Cell start, Cell goal, double radius,
       const int par = parent_[n.cell];
       const bool adjacent =
           std::abs(map_.cellAt(par).x - c.x) + std::abs(map_.cellAt(par).y - c.y) == 1;
-      if (!adjacent &&
-          !discLineOfSight(map_, centerOf(map_.cellAt(par)), centerOf(c), radius, extraBlocked)) {
+      const Vec2 from = centerOf(map_.cellAt(par));
+      const bool sight =
+          adjacent || (extraBlocked && occupantRadius >= 0.0
+                           ? discLineOfSightAmongDiscs(map_, from, centerOf(c), radius,
+                                                       *extraBlocked, occupantRadius)
+                           : discLineOfSight(map_, from, centerOf(c), radius, extraBlocked));
+      if (!sight) {
         // No sight from the trusted parent: fall back to the best closed neighbour.
         g_[n.cell] = kInfinity;
         for (int k = 0; k < 4; ++k) {
@@ -212,7 +242,7 @@ std::vector<Cell> GridSearch::thetaStar(Cell start, Cell goal, double radius,
       if (g < g_[ni] - 1e-12) {
         g_[ni] = g;
         parent_[ni] = par;
-        open.push({g + h(nb), g, ni});
+        open.push({g + h(nb), g, offLine(nb), ni});
       }
     }
   }

@@ -24,12 +24,16 @@ EgocentricPaths egocentricPaths(const Scenario& s, bool anyAngle, const Deadline
   EgocentricPaths out;
   GridSearch search(s.map);
   std::vector<std::uint8_t> mask = endpointMask(s, -1);
+  // The other agents rest at these endpoints as discs: a path may pass them touching.
+  double occupantRadius = 0.0;
+  for (const Agent& a : s.agents) occupantRadius = std::max(occupantRadius, a.radius);
   for (std::size_t i = 0; i < s.agents.size(); ++i) {
     const Agent& a = s.agents[i];
     mask[s.map.index(a.start)] = 0;
     mask[s.map.index(a.goal)] = 0;
-    std::vector<Cell> path = anyAngle ? search.thetaStar(a.start, a.goal, a.radius, &mask)
-                                      : search.aStar(a.start, a.goal, &mask);
+    std::vector<Cell> path =
+        anyAngle ? search.thetaStar(a.start, a.goal, a.radius, &mask, occupantRadius)
+                 : search.aStar(a.start, a.goal, &mask);
     mask[s.map.index(a.start)] = 1;
     mask[s.map.index(a.goal)] = 1;
     if (path.empty()) {
@@ -78,6 +82,7 @@ struct RepairCounts {
   long long waitSteps = 0;        // delta increments of the waits
   long long waitAdjustments = 0;  // segments whose wait had to be raised
   long long backwardShifts = 0;
+  long long waitsMovedBack = 0;  // waits moved towards the start once the timing was found
 };
 
 // Prioritized wait adjustment of one agent's path against the fixed trajectories in `index`.
@@ -175,11 +180,45 @@ class WaitAdjuster {
         return false;
       }
     }
+    shiftWaitsBack(agent, path, duration, arrive, depart, safeAt, counts);
     out = timedTrajectory(path, arrive, depart);
     return true;
   }
 
  private:
+  // Moves each wait at an inner cell c_k as far back towards the start as the motion from there
+  // to c_k, delayed by the wait, stays free: the arrival is unchanged, and a wait at the start
+  // is in nobody's way (every path avoids the starts), while a wait in the open blocks that cell
+  // for every later agent.
+  template <class SafeAt>
+  void shiftWaitsBack(const Agent& agent, const std::vector<Cell>& path,
+                      const std::vector<double>& duration, std::vector<double>& arrive,
+                      std::vector<double>& depart, SafeAt& safeAt, RepairCounts& counts) {
+    const std::size_t m = path.size() - 1;
+    auto within = [&](std::size_t i, double lo, double hi) {
+      const std::vector<Interval>& safe = safeAt(i);
+      const int in = intervalHolding(safe, lo);
+      return in >= 0 && in == intervalHolding(safe, hi);
+    };
+    for (std::size_t k = 1; k < m; ++k) {
+      const double w = depart[k] - arrive[k];
+      if (w <= kTimeEps) continue;
+      std::size_t to = k;  // the cell that takes the wait
+      for (std::size_t j = k; j-- > 0;) {
+        if (moveCollides(index_, centerOf(path[j]), centerOf(path[j + 1]), depart[j] + w,
+                         duration[j], agent.radius))
+          break;
+        if (within(j, arrive[j], depart[j] + w)) to = j;
+        if (j == 0 || !within(j, arrive[j] + w, depart[j] + w)) break;
+      }
+      if (to < k) ++counts.waitsMovedBack;
+      for (std::size_t i = to; i < k; ++i) {
+        depart[i] += w;
+        arrive[i + 1] += w;
+      }
+    }
+  }
+
   const MotionIndex& index_;
   double delta_;
   double horizon_;
@@ -238,9 +277,11 @@ class RepairPlanner : public Planner {
       ap.stats.set("wait_adjustments", counts.waitAdjustments);
       ap.stats.set("wait_steps", counts.waitSteps);
       ap.stats.set("backward_shifts", counts.backwardShifts);
+      ap.stats.set("waits_moved_back", counts.waitsMovedBack);
       total.waitAdjustments += counts.waitAdjustments;
       total.waitSteps += counts.waitSteps;
       total.backwardShifts += counts.backwardShifts;
+      total.waitsMovedBack += counts.waitsMovedBack;
     }
     const double runtime = deadline.elapsed();
     plan.stats.set("search_time", searchTime);
@@ -250,6 +291,7 @@ class RepairPlanner : public Planner {
     plan.stats.set("wait_adjustments", total.waitAdjustments);
     plan.stats.set("wait_steps", total.waitSteps);
     plan.stats.set("backward_shifts", total.backwardShifts);
+    plan.stats.set("waits_moved_back", total.waitsMovedBack);
     plan.stats.set("path_length", pathLengthSum);
     fillCommonStatistics(plan, scenario, name(), true, runtime);
     return plan;

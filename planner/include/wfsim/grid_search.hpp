@@ -22,6 +22,11 @@ WallPenetration wallPenetration(const GridMap& map, const Vec2& a, const Vec2& b
 bool discLineOfSight(const GridMap& map, const Vec2& a, const Vec2& b, double r,
                      const std::vector<std::uint8_t>* extraBlocked);
 
+// The same for walls; the cells marked in `occupied` instead each hold a disc of radius
+// occupantRadius at their centre, which the swept disc may touch but not overlap.
+bool discLineOfSightAmongDiscs(const GridMap& map, const Vec2& a, const Vec2& b, double r,
+                               const std::vector<std::uint8_t>& occupied, double occupantRadius);
+
 // Distance from the segment a-b to the axis-aligned box [lo, hi]; 0 when they meet.
 double segmentBoxDistance(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi);
 
@@ -36,9 +41,13 @@ class GridSearch {
 
   // A* on the 4-connected grid with unit costs; the cells from start to goal, empty if none.
   std::vector<Cell> aStar(Cell start, Cell goal, const std::vector<std::uint8_t>* extraBlocked);
-  // Theta* any-angle path between cell centres with exact disc line of sight.
+  // Theta* any-angle path between cell centres with exact disc line of sight. With
+  // occupantRadius >= 0 the extraBlocked cells are not blocked squares but each holds a disc of
+  // that radius at its centre (another agent resting at its start or goal): the path may not
+  // enter such a cell, and its disc keeps clear of that one (touching allowed).
   std::vector<Cell> thetaStar(Cell start, Cell goal, double radius,
-                              const std::vector<std::uint8_t>* extraBlocked);
+                              const std::vector<std::uint8_t>* extraBlocked,
+                              double occupantRadius = -1.0);
 
  private:
   const GridMap& map_;
