@@ -122,10 +122,10 @@ class WaitAdjuster {
         failure = "agent '" + agent.name + "': wait adjustment did not converge";
         return false;
       }
-      const std::vector<Interval>& safe = safeAt(k);
-      const int arrivedIn = intervalHolding(safe, arrive[k]);
       if (k == m) {
         // The goal: the agent rests there forever, so it must arrive in the last, endless interval.
+        const std::vector<Interval>& safe = safeAt(k);
+        const int arrivedIn = intervalHolding(safe, arrive[k]);
         if (arrivedIn >= 0 && std::isinf(safe[arrivedIn].hi)) break;
         if (safe.empty() || !std::isinf(safe.back().hi) || !shiftBack(k, safe.back())) {
           failure = "agent '" + agent.name + "' can never rest at its goal " + toString(path[m]);
@@ -135,6 +135,18 @@ class WaitAdjuster {
       }
       // Raise the wait at c_k in steps of delta until the move to c_k+1 is free.
       const double base = std::max(arrive[k], minDepart[k]);
+      if (base <= arrive[k]) {
+        // No wait wanted here: a straight run of cells ahead, free as one move, is free cell by
+        // cell too (the same motion), so one query serves it.
+        const std::size_t j = freeStraightRun(agent, path, duration, minDepart, k, base);
+        if (j > k + 1) {
+          for (; k < j; ++k) {
+            depart[k] = arrive[k];
+            arrive[k + 1] = arrive[k] + duration[k];
+          }
+          continue;
+        }
+      }
       double leave = base;
       long long steps = 0;
       while (moveCollides(index_, centerOf(path[k]), centerOf(path[k + 1]), leave, duration[k],
@@ -156,7 +168,16 @@ class WaitAdjuster {
         ++counts.waitAdjustments;
         counts.waitSteps += steps;
       }
-      // The wait from arrival to departure must stay within one safe interval of c_k.
+      // The wait from arrival to departure must stay within one safe interval of c_k. Without a
+      // wait nothing is to check: the free move that arrived here ends where this one starts.
+      if (leave <= arrive[k]) {
+        depart[k] = leave;
+        arrive[k + 1] = leave + duration[k];
+        ++k;
+        continue;
+      }
+      const std::vector<Interval>& safe = safeAt(k);
+      const int arrivedIn = intervalHolding(safe, arrive[k]);
       const int leaveIn = intervalHolding(safe, leave);
       if (arrivedIn >= 0 && leaveIn == arrivedIn) {
         depart[k] = leave;
@@ -186,6 +207,27 @@ class WaitAdjuster {
   }
 
  private:
+  // The last cell j of the straight run of cells from c_k that the agent can follow departing at
+  // t without a wait (no lower bound on a departure inside it is hit) and without a collision;
+  // k when there is no such run of two moves or more.
+  std::size_t freeStraightRun(const Agent& agent, const std::vector<Cell>& path,
+                              const std::vector<double>& duration,
+                              const std::vector<double>& minDepart, std::size_t k, double t) {
+    const std::size_t m = path.size() - 1;
+    const int dx = path[k + 1].x - path[k].x, dy = path[k + 1].y - path[k].y;
+    std::size_t j = k + 1;
+    double end = t + duration[k];
+    while (j < m && path[j + 1].x - path[j].x == dx && path[j + 1].y - path[j].y == dy &&
+           minDepart[j] <= end) {
+      end += duration[j];
+      ++j;
+    }
+    if (j < k + 2) return k;
+    if (moveCollides(index_, centerOf(path[k]), centerOf(path[j]), t, end - t, agent.radius))
+      return k;
+    return j;
+  }
+
   // Moves each wait at an inner cell c_k as far back towards the start as the motion from there
   // to c_k, delayed by the wait, stays free: the arrival is unchanged, and a wait at the start
   // is in nobody's way (every path avoids the starts), while a wait in the open blocks that cell
@@ -203,13 +245,25 @@ class WaitAdjuster {
     for (std::size_t k = 1; k < m; ++k) {
       const double w = depart[k] - arrive[k];
       if (w <= kTimeEps) continue;
-      std::size_t to = k;  // the cell that takes the wait
-      for (std::size_t j = k; j-- > 0;) {
+      // Back from c_k while the delayed moves are free and the delayed waits on the way stay
+      // safe (a cell passed without a wait needs no check of its own: the free moves into and
+      // out of it meet there).
+      std::size_t lowest = k;
+      while (lowest > 0) {
+        const std::size_t j = lowest - 1;
         if (moveCollides(index_, centerOf(path[j]), centerOf(path[j + 1]), depart[j] + w,
                          duration[j], agent.radius))
           break;
-        if (within(j, arrive[j], depart[j] + w)) to = j;
-        if (j == 0 || !within(j, arrive[j] + w, depart[j] + w)) break;
+        lowest = j;
+        if (j > 0 && depart[j] > arrive[j] && !within(j, arrive[j] + w, depart[j] + w)) break;
+      }
+      // The furthest cell back whose own wait, made longer by w, stays within a safe interval.
+      std::size_t to = k;
+      for (std::size_t j = lowest; j < k; ++j) {
+        if (within(j, arrive[j], depart[j] + w)) {
+          to = j;
+          break;
+        }
       }
       if (to < k) ++counts.waitsMovedBack;
       for (std::size_t i = to; i < k; ++i) {
