@@ -113,6 +113,121 @@ TEST(Repair, RandomSmallInstancesAgainstTheSampledOracle) {
   EXPECT_GE(ran, trials * 2 / 3);
 }
 
+// Small crowded maps of the regression tests: an open 16x16 grid and a 18x11 grid with three
+// rows of shelves (1 x 6 blocks, aisles between).
+GridMap crowdedMap(const std::string& name) {
+  if (name == "open16") return GridMap(16, 16);
+  GridMap map(18, 11);
+  for (int y : {2, 5, 8}) {
+    for (int x = 2; x < 16; ++x) {
+      if (x < 8 || x >= 10) map.setBlocked({x, y}, true);
+    }
+  }
+  return map;
+}
+
+// Crowded instances (`wfsim generate` on these maps) where the repair before the fix waited more
+// than necessary; the flowtimes are those of commit 4474f4d. Now: valid by the validator and the
+// dense sampled oracle, and below those (by 11-34 % today).
+TEST(Repair, CrowdedInstancesWaitNoMoreThanBefore) {
+  struct Case {
+    const char* map;
+    int agents;
+    int seed;
+    const char* algo;
+    double before;
+  };
+  const std::vector<Case> cases = {
+      {"open16", 40, 2, "c-repair", 946.171},    {"open16", 40, 2, "aa-repair", 713.826},
+      {"open16", 40, 3, "c-repair", 1339.13},    {"open16", 40, 3, "aa-repair", 1245.99},
+      {"shelves18", 20, 5, "c-repair", 665.285}, {"shelves18", 20, 5, "aa-repair", 603.023},
+      {"shelves18", 30, 9, "c-repair", 1065.81}, {"shelves18", 30, 9, "aa-repair", 1141.09},
+  };
+  for (const Case& c : cases) {
+    const Scenario s = generateWellFormed(crowdedMap(c.map), "", c.agents, c.seed, Layout::kRandom);
+    const std::string what = std::string(c.algo) + " on " + c.map + ", " +
+                             std::to_string(c.agents) + " agents, seed " + std::to_string(c.seed);
+    const Plan plan = makePlanner(c.algo)->solve(s, {});
+    ASSERT_TRUE(solved(plan)) << what;
+    const ValidationReport r = validatePlan(s, plan);
+    EXPECT_TRUE(r.valid()) << what << ": "
+                           << (r.conflicts.empty() ? "" : describe(r.conflicts[0], s));
+    const testing::SampledReport o = testing::sampledCheck(s, plan);
+    EXPECT_LT(o.worstDepth, 1e-4) << what << ": " << o.where;
+    EXPECT_LT(plan.stats.number("flowtime"), c.before) << what << ": waits no less than before";
+  }
+}
+
+// A (4-connected) waits for B at the cell before the crossing; the wait belongs at A's start, where
+// it is in nobody's way: the arrival stays the same, and no wait is left in the open.
+TEST(Repair, AWaitMovesBackToTheStart) {
+  Scenario s;
+  s.map = GridMap(7, 5);
+  s.agents.push_back({"b", {3, 0}, {3, 4}});
+  s.agents.push_back({"a", {1, 2}, {6, 2}});
+  for (const char* algo : {"c-repair", "aa-repair"}) {
+    const Plan plan = makePlanner(algo)->solve(s, {});
+    ASSERT_TRUE(solved(plan)) << algo;
+    EXPECT_TRUE(validatePlan(s, plan).valid()) << algo;
+    EXPECT_LT(testing::sampledCheck(s, plan).worstDepth, 1e-4) << algo;
+    const AgentPlan& a = plan.schedule[1];
+    // The any-angle path is one segment, so its wait was at the start all along.
+    if (algo[0] == 'c') {
+      EXPECT_GE(a.stats.number("waits_moved_back"), 1.0) << algo;
+    }
+    const std::vector<Waypoint>& pts = a.trajectory.points;
+    ASSERT_GE(pts.size(), 3u) << algo;
+    EXPECT_EQ(pts[0].p, pts[1].p) << algo << ": A waits at its start";
+    EXPECT_GT(pts[1].t, 0.0) << algo;
+    for (std::size_t i = 2; i < pts.size(); ++i) {
+      EXPECT_NE(pts[i].p, pts[i - 1].p)
+          << algo << ": a wait in the open at " << pts[i].p.x() << ", " << pts[i].p.y();
+    }
+    // Straight on at speed 1 after the wait: the arrival is the wait plus the distance, 5.
+    EXPECT_NEAR(pts.back().t - pts[1].t, 5.0, 1e-9) << algo;
+  }
+}
+
+// Among equally short 4-connected paths A* takes the staircase along the straight start-goal
+// line: every cell of it lies within one cell of that line.
+TEST(Repair, CardinalPathsFollowTheStartGoalLine) {
+  const GridMap map(12, 12);
+  GridSearch search(map);
+  for (const auto& [from, to] : std::vector<std::pair<Cell, Cell>>{
+           {{0, 0}, {7, 4}}, {{11, 1}, {2, 9}}, {{3, 10}, {9, 0}}, {{0, 5}, {11, 6}}}) {
+    const std::vector<Cell> path = search.aStar(from, to, nullptr);
+    ASSERT_EQ(static_cast<int>(path.size()) - 1, std::abs(to.x - from.x) + std::abs(to.y - from.y));
+    for (const Cell& c : path) {
+      EXPECT_LT(std::sqrt(pointSegmentDistance2(centerOf(c), centerOf(from), centerOf(to))), 1.0)
+          << toString(c) << " on the path " << toString(from) << " -> " << toString(to);
+    }
+  }
+}
+
+// Another agent's endpoint holds a disc, not a blocked square: an any-angle segment may pass it
+// touching. The segment (0,0)-(5,2) passes the centre of (2,0) at 0.743 > 2r = 0.707, but cuts
+// the square of that cell.
+TEST(Repair, AnyAnglePathsPassOtherEndpointsTouching) {
+  const GridMap map(6, 3);
+  const double r = std::sqrt(2.0) / 4.0;
+  std::vector<std::uint8_t> endpoint(map.cellCount(), 0);
+  endpoint[map.index({2, 0})] = 1;
+  EXPECT_TRUE(discLineOfSightAmongDiscs(map, {0, 0}, {5, 2}, r, endpoint, r));
+  EXPECT_FALSE(discLineOfSight(map, {0, 0}, {5, 2}, r, &endpoint));
+  GridSearch search(map);
+  const std::vector<Cell> touching = search.thetaStar({0, 0}, {5, 2}, r, &endpoint, r);
+  const std::vector<Cell> squares = search.thetaStar({0, 0}, {5, 2}, r, &endpoint);
+  EXPECT_LT(pathLength(touching), pathLength(squares) - 1e-6);
+  for (std::size_t i = 1; i < touching.size(); ++i) {
+    EXPECT_TRUE(discLineOfSightAmongDiscs(map, centerOf(touching[i - 1]), centerOf(touching[i]), r,
+                                          endpoint, r));
+  }
+  // Closer than 2r is no longer touching: (2,1) lies 0.186 from the segment.
+  std::vector<std::uint8_t> nearer(map.cellCount(), 0);
+  nearer[map.index({2, 1})] = 1;
+  EXPECT_FALSE(discLineOfSightAmongDiscs(map, {0, 0}, {5, 2}, r, nearer, r));
+}
+
 TEST(Repair, AnyAnglePathsAreShorterOnTheWarehouse) {
   const GridMap map = loadMovingAiMap(testing::scenarioDir() / "warehouse-70x46.map");
   const Scenario s = generateWellFormed(map, "w", 100, 4, Layout::kRandom);
