@@ -24,12 +24,16 @@ EgocentricPaths egocentricPaths(const Scenario& s, bool anyAngle, const Deadline
   EgocentricPaths out;
   GridSearch search(s.map);
   std::vector<std::uint8_t> mask = endpointMask(s, -1);
+  // The other agents rest at these endpoints as discs: a path may pass them touching.
+  double occupantRadius = 0.0;
+  for (const Agent& a : s.agents) occupantRadius = std::max(occupantRadius, a.radius);
   for (std::size_t i = 0; i < s.agents.size(); ++i) {
     const Agent& a = s.agents[i];
     mask[s.map.index(a.start)] = 0;
     mask[s.map.index(a.goal)] = 0;
-    std::vector<Cell> path = anyAngle ? search.thetaStar(a.start, a.goal, a.radius, &mask)
-                                      : search.aStar(a.start, a.goal, &mask);
+    std::vector<Cell> path =
+        anyAngle ? search.thetaStar(a.start, a.goal, a.radius, &mask, occupantRadius)
+                 : search.aStar(a.start, a.goal, &mask);
     mask[s.map.index(a.start)] = 1;
     mask[s.map.index(a.goal)] = 1;
     if (path.empty()) {
@@ -78,6 +82,7 @@ struct RepairCounts {
   long long waitSteps = 0;        // delta increments of the waits
   long long waitAdjustments = 0;  // segments whose wait had to be raised
   long long backwardShifts = 0;
+  long long waitsMovedBack = 0;  // waits moved towards the start once the timing was found
 };
 
 // Prioritized wait adjustment of one agent's path against the fixed trajectories in `index`.
@@ -117,10 +122,10 @@ class WaitAdjuster {
         failure = "agent '" + agent.name + "': wait adjustment did not converge";
         return false;
       }
-      const std::vector<Interval>& safe = safeAt(k);
-      const int arrivedIn = intervalHolding(safe, arrive[k]);
       if (k == m) {
         // The goal: the agent rests there forever, so it must arrive in the last, endless interval.
+        const std::vector<Interval>& safe = safeAt(k);
+        const int arrivedIn = intervalHolding(safe, arrive[k]);
         if (arrivedIn >= 0 && std::isinf(safe[arrivedIn].hi)) break;
         if (safe.empty() || !std::isinf(safe.back().hi) || !shiftBack(k, safe.back())) {
           failure = "agent '" + agent.name + "' can never rest at its goal " + toString(path[m]);
@@ -130,6 +135,18 @@ class WaitAdjuster {
       }
       // Raise the wait at c_k in steps of delta until the move to c_k+1 is free.
       const double base = std::max(arrive[k], minDepart[k]);
+      if (base <= arrive[k]) {
+        // No wait wanted here: a straight run of cells ahead, free as one move, is free cell by
+        // cell too (the same motion), so one query serves it.
+        const std::size_t j = freeStraightRun(agent, path, duration, minDepart, k, base);
+        if (j > k + 1) {
+          for (; k < j; ++k) {
+            depart[k] = arrive[k];
+            arrive[k + 1] = arrive[k] + duration[k];
+          }
+          continue;
+        }
+      }
       double leave = base;
       long long steps = 0;
       while (moveCollides(index_, centerOf(path[k]), centerOf(path[k + 1]), leave, duration[k],
@@ -151,7 +168,16 @@ class WaitAdjuster {
         ++counts.waitAdjustments;
         counts.waitSteps += steps;
       }
-      // The wait from arrival to departure must stay within one safe interval of c_k.
+      // The wait from arrival to departure must stay within one safe interval of c_k. Without a
+      // wait nothing is to check: the free move that arrived here ends where this one starts.
+      if (leave <= arrive[k]) {
+        depart[k] = leave;
+        arrive[k + 1] = leave + duration[k];
+        ++k;
+        continue;
+      }
+      const std::vector<Interval>& safe = safeAt(k);
+      const int arrivedIn = intervalHolding(safe, arrive[k]);
       const int leaveIn = intervalHolding(safe, leave);
       if (arrivedIn >= 0 && leaveIn == arrivedIn) {
         depart[k] = leave;
@@ -175,11 +201,78 @@ class WaitAdjuster {
         return false;
       }
     }
+    shiftWaitsBack(agent, path, duration, arrive, depart, safeAt, counts);
     out = timedTrajectory(path, arrive, depart);
     return true;
   }
 
  private:
+  // The last cell j of the straight run of cells from c_k that the agent can follow departing at
+  // t without a wait (no lower bound on a departure inside it is hit) and without a collision;
+  // k when there is no such run of two moves or more.
+  std::size_t freeStraightRun(const Agent& agent, const std::vector<Cell>& path,
+                              const std::vector<double>& duration,
+                              const std::vector<double>& minDepart, std::size_t k, double t) {
+    const std::size_t m = path.size() - 1;
+    const int dx = path[k + 1].x - path[k].x, dy = path[k + 1].y - path[k].y;
+    std::size_t j = k + 1;
+    double end = t + duration[k];
+    while (j < m && path[j + 1].x - path[j].x == dx && path[j + 1].y - path[j].y == dy &&
+           minDepart[j] <= end) {
+      end += duration[j];
+      ++j;
+    }
+    if (j < k + 2) return k;
+    if (moveCollides(index_, centerOf(path[k]), centerOf(path[j]), t, end - t, agent.radius))
+      return k;
+    return j;
+  }
+
+  // Moves each wait at an inner cell c_k as far back towards the start as the motion from there
+  // to c_k, delayed by the wait, stays free: the arrival is unchanged, and a wait at the start
+  // is in nobody's way (every path avoids the starts), while a wait in the open blocks that cell
+  // for every later agent.
+  template <class SafeAt>
+  void shiftWaitsBack(const Agent& agent, const std::vector<Cell>& path,
+                      const std::vector<double>& duration, std::vector<double>& arrive,
+                      std::vector<double>& depart, SafeAt& safeAt, RepairCounts& counts) {
+    const std::size_t m = path.size() - 1;
+    auto within = [&](std::size_t i, double lo, double hi) {
+      const std::vector<Interval>& safe = safeAt(i);
+      const int in = intervalHolding(safe, lo);
+      return in >= 0 && in == intervalHolding(safe, hi);
+    };
+    for (std::size_t k = 1; k < m; ++k) {
+      const double w = depart[k] - arrive[k];
+      if (w <= kTimeEps) continue;
+      // Back from c_k while the delayed moves are free and the delayed waits on the way stay
+      // safe (a cell passed without a wait needs no check of its own: the free moves into and
+      // out of it meet there).
+      std::size_t lowest = k;
+      while (lowest > 0) {
+        const std::size_t j = lowest - 1;
+        if (moveCollides(index_, centerOf(path[j]), centerOf(path[j + 1]), depart[j] + w,
+                         duration[j], agent.radius))
+          break;
+        lowest = j;
+        if (j > 0 && depart[j] > arrive[j] && !within(j, arrive[j] + w, depart[j] + w)) break;
+      }
+      // The furthest cell back whose own wait, made longer by w, stays within a safe interval.
+      std::size_t to = k;
+      for (std::size_t j = lowest; j < k; ++j) {
+        if (within(j, arrive[j], depart[j] + w)) {
+          to = j;
+          break;
+        }
+      }
+      if (to < k) ++counts.waitsMovedBack;
+      for (std::size_t i = to; i < k; ++i) {
+        depart[i] += w;
+        arrive[i + 1] += w;
+      }
+    }
+  }
+
   const MotionIndex& index_;
   double delta_;
   double horizon_;
@@ -238,9 +331,11 @@ class RepairPlanner : public Planner {
       ap.stats.set("wait_adjustments", counts.waitAdjustments);
       ap.stats.set("wait_steps", counts.waitSteps);
       ap.stats.set("backward_shifts", counts.backwardShifts);
+      ap.stats.set("waits_moved_back", counts.waitsMovedBack);
       total.waitAdjustments += counts.waitAdjustments;
       total.waitSteps += counts.waitSteps;
       total.backwardShifts += counts.backwardShifts;
+      total.waitsMovedBack += counts.waitsMovedBack;
     }
     const double runtime = deadline.elapsed();
     plan.stats.set("search_time", searchTime);
@@ -250,6 +345,7 @@ class RepairPlanner : public Planner {
     plan.stats.set("wait_adjustments", total.waitAdjustments);
     plan.stats.set("wait_steps", total.waitSteps);
     plan.stats.set("backward_shifts", total.backwardShifts);
+    plan.stats.set("waits_moved_back", total.waitsMovedBack);
     plan.stats.set("path_length", pathLengthSum);
     fillCommonStatistics(plan, scenario, name(), true, runtime);
     return plan;
