@@ -9,9 +9,10 @@ namespace wfsim {
 namespace {
 
 // Roots of |d0 + dd * s|^2 = R^2, sorted; none when the line misses the circle or dd is ~zero.
-int circleRoots(const Vec2& d0, const Vec2& dd, double R, double roots[2]) {
+int circleRoots(const Vec2& d0, const Vec2& dd, double R, double roots[2],
+                double minSquaredSpeed = 1e-24) {
   const double a = dd.squaredNorm();
-  if (a < 1e-24) return 0;
+  if (a < minSquaredSpeed || a == 0.0) return 0;  // the caller decides what a crawl means
   const double b = d0.dot(dd);
   const double c = d0.squaredNorm() - R * R;
   const double disc = b * b - a * c;
@@ -37,7 +38,16 @@ std::optional<double> firstOverlap(const Vec2& d0, const Vec2& dv, double lo, do
   if (start.squaredNorm() < R * R) return lo;
   double roots[2];
   // Solve in time since lo, which keeps precision when lo is large.
-  if (circleRoots(start, dv, R, roots) == 0) return std::nullopt;
+  if (circleRoots(start, dv, R, roots) == 0) {
+    // A crawl over a long window still closes the distance: solve along the unit direction, so
+    // that a relative speed whose square underflows is not taken for none.
+    const double speed = std::hypot(dv.x(), dv.y());  // not norm(): its square may underflow
+    if (!(speed > 0.0) || dv.squaredNorm() >= 1e-24) return std::nullopt;
+    if (circleRoots(start, Vec2(dv.x() / speed, dv.y() / speed), R, roots, 0.0) == 0)
+      return std::nullopt;
+    roots[0] /= speed;
+    roots[1] /= speed;
+  }
   if (roots[0] >= 0.0 && roots[0] < roots[1] && lo + roots[0] < hi) return lo + roots[0];
   return std::nullopt;
 }

@@ -40,7 +40,7 @@ struct TreeKey {
 };
 
 struct Outcome {
-  enum Status { kSolved, kNoSolution, kTimeLimit };
+  enum Status { kSolved, kNoSolution, kTimeLimit, kMemoryLimit };
   Status status = kNoSolution;
   std::string message;
   std::vector<const Path*> paths;
@@ -54,34 +54,18 @@ struct Outcome {
 
 class HighLevel {
  public:
-  HighLevel(const Scenario& scenario, double w, const Deadline& deadline)
+  HighLevel(const Scenario& scenario, double w, const Deadline& deadline, double memoryLimit)
       : scenario_(scenario),
         w_(w),
         deadline_(deadline),
+        memoryLimit_(memoryLimit),
         graph_(scenario.map),
         table_(graph_),
-        low_(graph_) {
-    const std::size_t n = scenario.agents.size();
-    int longest = 0;
-    for (const Agent& a : scenario.agents) {
-      start_.push_back(scenario.map.index(a.start));
-      goal_.push_back(scenario.map.index(a.goal));
-      h_.push_back(graph_.distancesTo(goal_.back()));
-      longest = std::max(longest, h_.back()[start_.back()]);
-    }
-    // Paths rarely take more than twice the longest shortest path.
-    table_.reserveRows(2 * longest + 16);
-    rootPath_.assign(n, -1);
-    rootLb_.assign(n, 0);
-    curPath_.assign(n, -1);
-    curLb_.assign(n, 0);
-    tablePath_.assign(n, -1);
-    stamp_.assign(n, 0);
-  }
+        low_(graph_) {}
 
   Outcome run() {
     Outcome out;
-    if (!plantRoot(out)) return finish(out);
+    if (!prepare(out) || !plantRoot(out)) return finish(out);
     ecbs::FocalLists<TreeKey> lists;
     lists.reset(w_);
     lists.addOpen(nodes_[0].lowerBoundSum);
@@ -91,6 +75,7 @@ class HighLevel {
     std::vector<const Path*> view(start_.size());
     while (true) {
       if (deadline_.passed()) return timeLimit(out);
+      if (memory_ > memoryLimit_) return memoryLimit(out);
       const auto key = lists.pop(live);
       if (!key) {
         out.status = Outcome::kNoSolution;
@@ -146,6 +131,7 @@ class HighLevel {
         child.lowerBoundSum = parent.lowerBoundSum - curLb_[agent] + child.lowerBound;
         child.conflicts = parent.conflicts - oldConflicts + newConflicts;
         child.path = static_cast<int>(pool_.size());
+        memory_ += pathBytes(r.path) + static_cast<double>(sizeof(TreeNode)) + kNodeOverhead;
         pool_.push_back(std::move(r.path));
         const int childId = static_cast<int>(nodes_.size());
         nodes_.push_back(child);
@@ -157,6 +143,45 @@ class HighLevel {
   }
 
  private:
+  // Bytes an open-list entry and the vectors' slack add per tree node, roughly.
+  static constexpr double kNodeOverhead = 64.0;
+
+  static double pathBytes(const Path& p) {
+    return static_cast<double>(p.capacity() * sizeof(p[0]) + sizeof(Path));
+  }
+
+  // The distance tables, one per agent: refused up front when they alone exceed the memory
+  // limit, and built with an eye on the deadline.
+  bool prepare(Outcome& out) {
+    const std::size_t n = scenario_.agents.size();
+    const double tableBytes = static_cast<double>(n) * scenario_.map.cellCount() * sizeof(int);
+    memory_ = tableBytes;
+    if (memory_ > memoryLimit_) {
+      memoryLimit(out);
+      return false;
+    }
+    int longest = 0;
+    for (const Agent& a : scenario_.agents) {
+      if (deadline_.passed()) {
+        timeLimit(out);
+        return false;
+      }
+      start_.push_back(scenario_.map.index(a.start));
+      goal_.push_back(scenario_.map.index(a.goal));
+      h_.push_back(graph_.distancesTo(goal_.back()));
+      longest = std::max(longest, h_.back()[start_.back()]);
+    }
+    // Paths rarely take more than twice the longest shortest path.
+    table_.reserveRows(2 * longest + 16);
+    rootPath_.assign(n, -1);
+    rootLb_.assign(n, 0);
+    curPath_.assign(n, -1);
+    curLb_.assign(n, 0);
+    tablePath_.assign(n, -1);
+    stamp_.assign(n, 0);
+    return true;
+  }
+
   // Plans the agents one by one, each avoiding the conflicts it can with those planned before.
   bool plantRoot(Outcome& out) {
     TreeNode root;
@@ -174,6 +199,7 @@ class HighLevel {
         return false;
       }
       root.conflicts += table_.conflicts(r.path);
+      memory_ += pathBytes(r.path);
       root.cost += ecbs::arrival(r.path);
       root.lowerBoundSum += r.lowerBound;
       rootLb_[a] = r.lowerBound;
@@ -213,6 +239,16 @@ class HighLevel {
     }
   }
 
+  Outcome& memoryLimit(Outcome& out) {
+    out.status = Outcome::kMemoryLimit;
+    std::ostringstream msg;
+    msg << "memory limit of " << memoryLimit_ / (1 << 20) << " MiB reached (about "
+        << static_cast<long long>(memory_ / (1 << 20)) << " MiB held after " << out.highExpansions
+        << " high-level expansions)";
+    out.message = msg.str();
+    return finish(out);
+  }
+
   Outcome& timeLimit(Outcome& out) {
     out.status = Outcome::kTimeLimit;
     std::ostringstream msg;
@@ -229,6 +265,8 @@ class HighLevel {
   const Scenario& scenario_;
   double w_;
   const Deadline& deadline_;
+  double memoryLimit_;
+  double memory_ = 0.0;  // bytes held by the tables, paths and tree nodes, estimated
   ecbs::GridGraph graph_;
   ecbs::ConflictTable table_;
   ecbs::LowLevel low_;
@@ -269,6 +307,7 @@ std::string checkAgents(const Scenario& scenario) {
 class EcbsPlanner : public Planner {
  public:
   std::string name() const override { return "ecbs"; }
+  double maxRadius() const override { return kMaxRadius; }
 
   Plan solve(const Scenario& scenario, const PlannerOptions& options) override {
     const Deadline deadline(options.timeLimit);
@@ -278,7 +317,7 @@ class EcbsPlanner : public Planner {
     if (!(options.w >= 1.0)) {
       return failedPlan(scenario, name(), deadline.elapsed(), "ecbs needs w >= 1");
     }
-    HighLevel search(scenario, options.w, deadline);
+    HighLevel search(scenario, options.w, deadline, options.memoryLimitBytes);
     const Outcome out = search.run();
     const auto setCounts = [&](Plan& plan) {
       plan.stats.set("w", options.w);
@@ -288,6 +327,7 @@ class EcbsPlanner : public Planner {
       plan.stats.set("low_level_expansions", out.lowExpansions);
       plan.stats.set("root_conflicts", out.rootConflicts);
       plan.stats.set("time_limit_hit", out.status == Outcome::kTimeLimit);
+      plan.stats.set("memory_limit_hit", out.status == Outcome::kMemoryLimit);
     };
     if (out.status != Outcome::kSolved) {
       Plan plan = failedPlan(scenario, name(), deadline.elapsed(), out.message);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "wfsim/errors.hpp"
+#include "wfsim/input_file.hpp"
 
 namespace wfsim {
 
@@ -13,6 +14,31 @@ std::string toString(Cell c) {
   char text[32];
   std::snprintf(text, sizeof text, "(%d, %d)", c.x, c.y);  // not operator+: GCC 12 -Wrestrict
   return text;
+}
+
+namespace {
+
+void checkSize(long long width, long long height) {
+  if (width < 0 || height < 0 || width > kMaxSide || height > kMaxSide ||
+      width * height > kMaxCells) {
+    throw InputError("", "a map of " + std::to_string(width) + "x" + std::to_string(height) +
+                             " cells is larger than the " + std::to_string(kMaxCells) +
+                             " cells supported");
+  }
+}
+
+}  // namespace
+
+GridMap::GridMap(int width, int height) : width_(width), height_(height) {
+  checkSize(width, height);
+  blocked_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
+}
+
+GridMap::GridMap(int width, int height, std::vector<std::uint8_t> blocked)
+    : width_(width), height_(height), blocked_(std::move(blocked)) {
+  checkSize(width, height);
+  if (blocked_.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height))
+    throw InputError("", "the blocked mask does not match the map size");
 }
 
 int GridMap::freeCellCount() const {
@@ -31,11 +57,13 @@ int parseHeaderNumber(const std::string& value, const std::string& where, const 
   try {
     n = std::stoi(value, &used);
   } catch (const std::exception&) {
-    throw InputError(where, "'" + key + "' is not a number: '" + value + "'");
+    used = 0;
   }
-  if (used != value.size())
-    throw InputError(where, "'" + key + "' is not a number: '" + value + "'");
-  if (n <= 0 || n > 100000) throw InputError(where, "'" + key + "' out of range: " + value);
+  // The value is not echoed: the file may not be a map at all.
+  if (used == 0 || used != value.size())
+    throw InputError(where, "'" + key + "' is not a whole number");
+  if (n <= 0 || n > kMaxSide)
+    throw InputError(where, "'" + key + "' out of range (1 to " + std::to_string(kMaxSide) + ")");
   return n;
 }
 
@@ -56,7 +84,7 @@ GridMap parseMovingAiMap(std::istream& in, const std::string& fileName) {
     if (key == "map") break;
     if (!(words >> value) || (words >> extra)) {
       throw InputError(at(fileName, lineNo),
-                       "expected '<key> <value>' in the header, got '" + line + "'");
+                       "not a MovingAI header line (expected 'type', 'height', 'width' or 'map')");
     }
     if (key == "type") {
       sawType = true;
@@ -65,7 +93,8 @@ GridMap parseMovingAiMap(std::istream& in, const std::string& fileName) {
     } else if (key == "width") {
       width = parseHeaderNumber(value, at(fileName, lineNo), key);
     } else {
-      throw InputError(at(fileName, lineNo), "unknown header key '" + key + "'");
+      throw InputError(at(fileName, lineNo),
+                       "unknown header key (expected 'type', 'height', 'width' or 'map')");
     }
   }
   if (!sawType) throw InputError(fileName, "header has no 'type' line");
@@ -73,7 +102,13 @@ GridMap parseMovingAiMap(std::istream& in, const std::string& fileName) {
   if (width < 0) throw InputError(fileName, "header has no 'width' line");
   if (in.eof() && line != "map") throw InputError(fileName, "header has no 'map' line");
 
-  GridMap map(width, height);
+  if (static_cast<long long>(width) * height > kMaxCells) {
+    throw InputError(fileName, "the map has " + std::to_string(width) + "x" +
+                                   std::to_string(height) + " cells, more than the " +
+                                   std::to_string(kMaxCells) + " supported");
+  }
+  // Grows with the rows read, so that a header alone allocates nothing.
+  std::vector<std::uint8_t> blocked;
   int row = 0;
   while (std::getline(in, line)) {
     ++lineNo;
@@ -94,16 +129,23 @@ GridMap parseMovingAiMap(std::istream& in, const std::string& fileName) {
         case '.':
         case 'G':
         case 'S':
+          blocked.push_back(0);
           break;
         case '@':
         case 'O':
         case 'T':
         case 'W':
-          map.setBlocked({x, row}, true);
+          blocked.push_back(1);
           break;
-        default:
-          throw InputError(at(fileName, lineNo), std::string("unknown map character '") + ch +
-                                                     "' at column " + std::to_string(x));
+        default: {
+          const bool printable = ch > ' ' && ch < 127;
+          throw InputError(
+              at(fileName, lineNo),
+              "unknown map character " +
+                  (printable ? "'" + std::string(1, ch) + "'"
+                             : "code " + std::to_string(static_cast<unsigned char>(ch))) +
+                  " at column " + std::to_string(x));
+        }
       }
     }
     ++row;
@@ -112,12 +154,15 @@ GridMap parseMovingAiMap(std::istream& in, const std::string& fileName) {
     throw InputError(fileName, "only " + std::to_string(row) + " rows, the header's height is " +
                                    std::to_string(height));
   }
-  return map;
+  return GridMap(width, height, std::move(blocked));
 }
 
 GridMap loadMovingAiMap(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string(), "cannot open the map file");
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    throw InputError(path.string(), "cannot open the map file");
+  // kMaxCells characters, their line ends and a header.
+  std::istringstream in(readRegularFile(path, kMaxCells + 2LL * kMaxSide + 4096));
   return parseMovingAiMap(in, path.string());
 }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "wfsim/errors.hpp"
+#include "wfsim/input_file.hpp"
 #include "wfsim/lower_bounds.hpp"
 #include "wfsim/yaml_util.hpp"
 
@@ -53,8 +54,8 @@ double makespanOf(const Plan& plan) {
 }
 
 void fillCommonStatistics(Plan& plan, const Scenario& scenario, const std::string& algorithm,
-                          bool solved, double runtimeSeconds) {
-  const LowerBounds lb = lowerBounds(scenario);
+                          bool solved, double runtimeSeconds, bool withLowerBounds) {
+  const LowerBounds lb = withLowerBounds ? lowerBounds(scenario) : LowerBounds{};
   Statistics stats;
   stats.set("algorithm", algorithm);
   stats.set("solved", solved);
@@ -80,19 +81,7 @@ namespace {
 using yamlutil::formatNumber;
 
 std::string quoteIfNeeded(const std::string& s) {
-  const bool plain = !s.empty() && s.find_first_of(":#{}[],&*!|>'\"%@`\n") == std::string::npos &&
-                     s.front() != ' ' && s.back() != ' ' && s != "true" && s != "false";
-  if (plain) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
+  return yamlutil::quoted(s);
 }
 
 void writeStats(std::ostream& out, const Statistics& stats, const std::string& indent) {
@@ -136,7 +125,7 @@ StatValue parseScalar(const YAML::Node& node) {
 void writePlanYaml(std::ostream& out, const Plan& plan) {
   out << (plan.stats.items().empty() ? "statistics: {}\n" : "statistics:\n");
   writeStats(out, plan.stats, "  ");
-  out << "schedule:\n";
+  out << (plan.schedule.empty() ? "schedule: {}\n" : "schedule:\n");
   for (const AgentPlan& a : plan.schedule) {
     out << "  " << quoteIfNeeded(a.name) << ":\n";
     for (const Waypoint& w : a.trajectory.points) {
@@ -184,16 +173,19 @@ void writePlanFile(const std::filesystem::path& path, const Plan& plan) {
 }
 
 Plan readPlanFile(const std::filesystem::path& path) {
+  return parsePlanYaml(readRegularFile(path, yamlutil::kMaxYamlBytes), path.string());
+}
+
+Plan parsePlanYaml(const std::string& yamlText, const std::string& file) {
   using namespace yamlutil;
-  const std::string file = path.string();
-  const YAML::Node root = loadFile(file);
+  const YAML::Node root = loadText(yamlText, file);
   if (!root.IsMap()) throw InputError(file, "the plan is not a YAML mapping");
   Plan plan;
   if (const YAML::Node stats = root["statistics"]) {
     if (!stats.IsMap()) throw InputError(where(file, stats), "'statistics' must be a mapping");
     for (const auto& kv : stats) {
       if (!kv.second.IsScalar()) continue;
-      plan.stats.set(kv.first.as<std::string>(), parseScalar(kv.second));
+      plan.stats.set(keyText(file, kv.first), parseScalar(kv.second));
     }
   }
   const YAML::Node schedule = require(file, root, "schedule", "the plan");
@@ -201,7 +193,7 @@ Plan readPlanFile(const std::filesystem::path& path) {
     throw InputError(where(file, schedule), "'schedule' must map agent names to waypoints");
   for (const auto& kv : schedule) {
     AgentPlan a;
-    a.name = kv.first.as<std::string>();
+    a.name = keyText(file, kv.first);
     if (!kv.second.IsSequence() || kv.second.size() == 0) {
       throw InputError(where(file, kv.second),
                        "agent '" + a.name + "' needs a non-empty list of {x, y, t}");
@@ -218,12 +210,12 @@ Plan readPlanFile(const std::filesystem::path& path) {
   }
   if (const YAML::Node agents = root["agents"]; agents && agents.IsMap()) {
     for (const auto& kv : agents) {
-      const std::string name = kv.first.as<std::string>();
+      const std::string name = keyText(file, kv.first);
       auto it = std::find_if(plan.schedule.begin(), plan.schedule.end(),
                              [&](const AgentPlan& a) { return a.name == name; });
       if (it == plan.schedule.end() || !kv.second.IsMap()) continue;
       for (const auto& s : kv.second) {
-        if (s.second.IsScalar()) it->stats.set(s.first.as<std::string>(), parseScalar(s.second));
+        if (s.second.IsScalar()) it->stats.set(keyText(file, s.first), parseScalar(s.second));
       }
     }
   }

@@ -7,6 +7,7 @@
 #include "wfsim/errors.hpp"
 #include "wfsim/lower_bounds.hpp"
 #include "wfsim/rng.hpp"
+#include "wfsim/yaml_util.hpp"
 
 namespace wfsim {
 
@@ -57,10 +58,10 @@ std::vector<int> priorityOrder(const Scenario& scenario, const PlannerOptions& o
                                     "' (one of fifo, shortest-first, longest-first, random)");
   }
   std::vector<double> length(order.size());
+  GridDistance distance(scenario.map);
   for (std::size_t i = 0; i < order.size(); ++i) {
     const Agent& a = scenario.agents[i];
-    const int d = bfsDistances(scenario.map, a.goal)[scenario.map.index(a.start)];
-    length[i] = d / a.speed;
+    length[i] = distance(a.goal, a.start) / a.speed;
   }
   const bool shortest = options.order == "shortest-first";
   std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
@@ -97,8 +98,19 @@ Plan failedPlan(const Scenario& scenario, const std::string& algorithm, double r
                 const std::string& message) {
   Plan plan;
   plan.stats.set("message", message);
-  fillCommonStatistics(plan, scenario, algorithm, false, runtime);
+  fillCommonStatistics(plan, scenario, algorithm, false, runtime, false);
   return plan;
+}
+
+void checkSupported(const Planner& planner, const Scenario& scenario) {
+  const double limit = planner.maxRadius();
+  for (const Agent& a : scenario.agents) {
+    if (a.radius > limit) {
+      throw InputError("agent '" + a.name + "'",
+                       "radius " + yamlutil::formatNumber(a.radius) + " is above the " +
+                           yamlutil::formatNumber(limit) + " that " + planner.name() + " supports");
+    }
+  }
 }
 
 }  // namespace wfsim

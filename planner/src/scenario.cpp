@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include "wfsim/errors.hpp"
+#include "wfsim/input_file.hpp"
 #include "wfsim/yaml_util.hpp"
 
 namespace wfsim {
@@ -29,7 +31,8 @@ GridMap parseInlineMap(const std::string& file, const YAML::Node& node) {
   }
   const int w = integer(file, dims[0], "dimensions width");
   const int h = integer(file, dims[1], "dimensions height");
-  if (w <= 0 || h <= 0 || w > 100000 || h > 100000 || static_cast<long>(w) * h > 100000000L) {
+  if (w <= 0 || h <= 0 || w > kMaxSide || h > kMaxSide ||
+      static_cast<long long>(w) * h > kMaxCells) {
     throw InputError(where(file, dims), "'dimensions' out of range");
   }
   GridMap map(w, h);
@@ -51,11 +54,19 @@ double positive(const std::string& file, const YAML::Node& node, const std::stri
   return v;
 }
 
+std::string formatValue(double v) {
+  return formatNumber(v);
+}
+
 }  // namespace
 
 Scenario loadScenarioYaml(const std::filesystem::path& path) {
+  return parseScenarioYaml(readRegularFile(path, kMaxYamlBytes), path);
+}
+
+Scenario parseScenarioYaml(const std::string& yamlText, const std::filesystem::path& path) {
   const std::string file = path.string();
-  const YAML::Node root = loadFile(file);
+  const YAML::Node root = loadText(yamlText, file);
   if (!root.IsMap()) throw InputError(file, "the scenario is not a YAML mapping");
   Scenario s;
   const YAML::Node mapNode = require(file, root, "map", "the scenario");
@@ -71,7 +82,7 @@ Scenario loadScenarioYaml(const std::filesystem::path& path) {
   if (root["radius"]) radius = positive(file, root["radius"], "radius");
   if (root["speed"]) speed = positive(file, root["speed"], "speed");
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = keyText(file, kv.first);
     if (key != "map" && key != "radius" && key != "speed" && key != "agents") {
       throw InputError(where(file, kv.first), "unknown key '" + key + "'");
     }
@@ -88,7 +99,7 @@ Scenario loadScenarioYaml(const std::filesystem::path& path) {
     agent.radius = a["radius"] ? positive(file, a["radius"], "radius") : radius;
     agent.speed = a["speed"] ? positive(file, a["speed"], "speed") : speed;
     for (const auto& kv : a) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = keyText(file, kv.first);
       if (key != "name" && key != "start" && key != "goal" && key != "radius" && key != "speed") {
         throw InputError(where(file, kv.first), "unknown agent key '" + key + "'");
       }
@@ -104,10 +115,9 @@ Scenario loadScenarioYaml(const std::filesystem::path& path) {
   return s;
 }
 
-Scenario loadMovingAiScen(const std::filesystem::path& path, int agentLimit) {
-  const std::string file = path.string();
-  std::ifstream in(path);
-  if (!in) throw InputError(file, "cannot open the scenario file");
+Scenario parseMovingAiScen(const std::string& text, const std::string& file, int agentLimit,
+                           const std::function<GridMap(const std::string&)>& loadMap) {
+  std::istringstream in(text);
   std::string line;
   int lineNo = 1;
   if (!std::getline(in, line) || (line.rfind("version", 0) != 0)) {
@@ -137,13 +147,13 @@ Scenario loadMovingAiScen(const std::filesystem::path& path, int agentLimit) {
         used = 0;
       }
       if (used == 0 || used != cols[2 + k].size()) {
-        throw InputError(
-            here, "column " + std::to_string(3 + k) + " is not an integer: '" + cols[2 + k] + "'");
+        throw InputError(here, "column " + std::to_string(3 + k) +
+                                   " is not an integer: " + quoted(cols[2 + k].substr(0, 40)));
       }
     }
     if (s.agents.empty()) {
       s.mapFile = cols[1];
-      s.map = loadMovingAiMap(path.parent_path() / s.mapFile);
+      s.map = loadMap(s.mapFile);
     }
     if (v[0] != s.map.width() || v[1] != s.map.height()) {
       throw InputError(here, "map size " + std::to_string(v[0]) + "x" + std::to_string(v[1]) +
@@ -165,9 +175,31 @@ Scenario loadMovingAiScen(const std::filesystem::path& path, int agentLimit) {
   return s;
 }
 
-Scenario loadScenario(const std::filesystem::path& path, int agentLimit) {
+Scenario loadMovingAiScen(const std::filesystem::path& path, int agentLimit,
+                          const std::filesystem::path& mapOverride) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(file, "cannot open the scenario file");
+  const std::string text = readRegularFile(path, kMaxYamlBytes);
+  return parseMovingAiScen(text, file, agentLimit, [&](const std::string& column) {
+    if (!mapOverride.empty()) return loadMovingAiMap(mapOverride);
+    const std::filesystem::path beside = path.parent_path() / column;
+    if (!std::filesystem::exists(beside, ec)) {
+      throw InputError(beside.string(),
+                       "cannot open the map file (the .scen's map column, taken relative to the "
+                       ".scen; --map FILE names another)");
+    }
+    return loadMovingAiMap(beside);
+  });
+}
+
+Scenario loadScenario(const std::filesystem::path& path, int agentLimit,
+                      const std::filesystem::path& mapOverride) {
   const std::string ext = path.extension().string();
-  if (ext == ".scen") return loadMovingAiScen(path, agentLimit);
+  if (ext == ".scen") return loadMovingAiScen(path, agentLimit, mapOverride);
+  if (!mapOverride.empty()) {
+    throw InputError("--map", "applies to a .scen; a scenario YAML names its map itself");
+  }
   Scenario s = loadScenarioYaml(path);
   if (agentLimit > 0) {
     if (static_cast<int>(s.agents.size()) < agentLimit) {
@@ -193,6 +225,16 @@ void checkScenario(const Scenario& s, const std::string& where) {
     }
     if (!(a.radius > 0.0) || !(a.speed > 0.0))
       throw InputError(where, who + " needs a positive radius and speed");
+    // Bounds of the model: a disc that fits the map, and times that stay far from overflowing
+    // for any path on a map of kMaxCells.
+    if (!(a.radius <= std::max(s.map.width(), s.map.height()))) {
+      throw InputError(where,
+                       who + " has radius " + formatValue(a.radius) + ", wider than the map");
+    }
+    if (!(a.speed >= kMinSpeed && a.speed <= kMaxSpeed)) {
+      throw InputError(where, who + " has speed " + formatValue(a.speed) + ", outside [" +
+                                  formatValue(kMinSpeed) + ", " + formatValue(kMaxSpeed) + "]");
+    }
     if (!starts.emplace(a.start, static_cast<int>(i)).second) {
       throw InputError(where, who + " start " + toString(a.start) + " duplicates agent '" +
                                   s.agents[starts[a.start]].name + "'");
@@ -203,19 +245,34 @@ void checkScenario(const Scenario& s, const std::string& where) {
     }
   }
   // Endpoints closer than the sum of the radii: only near cells can be, so compare neighbours.
+  // With large radii the neighbourhood outgrows the list, and every pair is compared instead.
+  double maxRadius = 0.0;
+  for (const Agent& a : s.agents) maxRadius = std::max(maxRadius, a.radius);
   auto tooClose = [&](const std::map<Cell, int>& points, const char* what) {
-    for (const auto& [cell, i] : points) {
+    auto check = [&](int i, int j, Cell ci, Cell cj) {
       const Agent& a = s.agents[i];
-      const int reach = static_cast<int>(std::ceil(2.0 * a.radius + 1.0));
-      for (int dy = -reach; dy <= reach; ++dy) {
-        for (int dx = -reach; dx <= reach; ++dx) {
+      const Agent& b = s.agents[j];
+      if (std::hypot(ci.x - cj.x, ci.y - cj.y) < a.radius + b.radius - kContactTolerance) {
+        throw InputError(where, std::string("agents '") + a.name + "' and '" + b.name + "' have " +
+                                    what + "s closer than the sum of their radii");
+      }
+    };
+    const long long reach = static_cast<long long>(std::ceil(2.0 * maxRadius + 1.0));
+    if ((2 * reach + 1) * (2 * reach + 1) > static_cast<long long>(points.size())) {
+      for (auto p = points.begin(); p != points.end(); ++p) {
+        for (auto q = std::next(p); q != points.end(); ++q) {
+          check(std::min(p->second, q->second), std::max(p->second, q->second), p->first, q->first);
+        }
+      }
+      return;
+    }
+    const int r = static_cast<int>(reach);
+    for (const auto& [cell, i] : points) {
+      for (int dy = -r; dy <= r; ++dy) {
+        for (int dx = -r; dx <= r; ++dx) {
           auto it = points.find({cell.x + dx, cell.y + dy});
           if (it == points.end() || it->second <= i) continue;
-          const Agent& b = s.agents[it->second];
-          if (std::hypot(dx, dy) < a.radius + b.radius - kContactTolerance) {
-            throw InputError(where, std::string("agents '") + a.name + "' and '" + b.name +
-                                        "' have " + what + "s closer than the sum of their radii");
-          }
+          check(i, it->second, cell, it->first);
         }
       }
     }
@@ -226,7 +283,7 @@ void checkScenario(const Scenario& s, const std::string& where) {
 
 void writeScenarioYaml(std::ostream& out, const Scenario& s) {
   if (!s.mapFile.empty()) {
-    out << "map: " << s.mapFile << "\n";
+    out << "map: " << quoted(s.mapFile) << "\n";
   } else {
     out << "map:\n  dimensions: [" << s.map.width() << ", " << s.map.height()
         << "]\n  obstacles: [";
@@ -240,13 +297,12 @@ void writeScenarioYaml(std::ostream& out, const Scenario& s) {
     }
     out << "]\n";
   }
-  out.precision(17);
-  out << "agents:\n";
+  out << (s.agents.empty() ? "agents: []\n" : "agents:\n");
   for (const Agent& a : s.agents) {
-    out << "  - {name: " << a.name << ", start: [" << a.start.x << ", " << a.start.y << "], goal: ["
-        << a.goal.x << ", " << a.goal.y << "]";
-    if (a.radius != kDefaultRadius) out << ", radius: " << a.radius;
-    if (a.speed != kDefaultSpeed) out << ", speed: " << a.speed;
+    out << "  - {name: " << quoted(a.name) << ", start: [" << a.start.x << ", " << a.start.y
+        << "], goal: [" << a.goal.x << ", " << a.goal.y << "]";
+    if (a.radius != kDefaultRadius) out << ", radius: " << formatNumber(a.radius);
+    if (a.speed != kDefaultSpeed) out << ", speed: " << formatNumber(a.speed);
     out << "}\n";
   }
 }

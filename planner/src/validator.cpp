@@ -52,16 +52,117 @@ void checkShape(const Agent& agent, const Trajectory& tr, ValidationReport& repo
   }
 }
 
+// Waypoints farther than this outside the map are an error of their own; the geometric checks
+// then skip that agent, so that their work stays bounded by the map.
+bool leavesTheMap(const Scenario& s, const Agent& agent, const Trajectory& tr,
+                  ValidationReport& report) {
+  const double m = 1.0 + agent.radius;
+  for (std::size_t k = 0; k < tr.points.size(); ++k) {
+    const Vec2& p = tr.points[k].p;
+    if (!(p.x() >= -m && p.y() >= -m && p.x() <= s.map.width() - 1 + m &&
+          p.y() <= s.map.height() - 1 + m)) {
+      report.errors.push_back("agent '" + agent.name + "' leaves the map at waypoint " +
+                              std::to_string(k) + " " + point(p));
+      return true;
+    }
+  }
+  return false;
+}
+
+// One stretch of an agent's motion filed under one bucket of the pair test.
+struct Filed {
+  long long bucket;
+  double t0, t1;
+  int agent;
+  bool operator<(const Filed& o) const {
+    return bucket != o.bucket ? bucket < o.bucket : t0 < o.t0;
+  }
+};
+
+// The candidate pairs of agents: every piece is cut along its path into stretches of at most one
+// bucket (a square of side g >= the widest disc), each filed with its own time window under the
+// buckets its swept disc may reach. Two agents are a candidate when stretches of theirs share a
+// bucket with overlapping windows. The work grows with the paths' lengths, never with how long an
+// agent waits or rests (a rest is one stretch with an endless window), and no time is rounded to
+// an integer slot.
+std::vector<std::pair<int, int>> candidatePairs(const Scenario& s, const Plan& plan,
+                                                const std::vector<bool>& skip) {
+  const std::size_t n = std::min(s.agents.size(), plan.schedule.size());
+  double rmax = 0.0;
+  for (std::size_t i = 0; i < n; ++i) rmax = std::max(rmax, s.agents[i].radius);
+  const double g = std::max(1.0, 2.0 * rmax);
+  const double margin = 2.0 + 2.0 * rmax;  // beyond every accepted waypoint's disc
+  const double x0 = -margin, y0 = -margin;
+  const long long nx = static_cast<long long>(std::ceil((s.map.width() + 2 * margin) / g)) + 1;
+  const long long ny = static_cast<long long>(std::ceil((s.map.height() + 2 * margin) / g)) + 1;
+  auto bucketOf = [&](double v, double origin, long long count) {
+    return std::clamp(static_cast<long long>(std::floor((v - origin) / g)), 0LL, count - 1);
+  };
+  std::vector<Filed> filed;
+  auto file = [&](int agent, const Vec2& pa, const Vec2& pb, double ta, double tb, double r) {
+    const Vec2 lo = pa.cwiseMin(pb).array() - r, hi = pa.cwiseMax(pb).array() + r;
+    const long long bx0 = bucketOf(lo.x(), x0, nx), bx1 = bucketOf(hi.x(), x0, nx);
+    const long long by0 = bucketOf(lo.y(), y0, ny), by1 = bucketOf(hi.y(), y0, ny);
+    for (long long by = by0; by <= by1; ++by) {
+      for (long long bx = bx0; bx <= bx1; ++bx) filed.push_back({by * nx + bx, ta, tb, agent});
+    }
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (skip[i]) continue;
+    const double r = s.agents[i].radius;
+    for (const Motion& m : motionsOf(plan.schedule[i].trajectory, kInfinity)) {
+      const Vec2 a = m.p0;
+      if (m.v.isZero() || !std::isfinite(m.t1)) {
+        file(static_cast<int>(i), a, a, m.t0, m.t1, r);
+        continue;
+      }
+      const Vec2 b = m.at(m.t1);
+      const int pieces = static_cast<int>(std::ceil((b - a).norm() / g));
+      for (int k = 0; k < std::max(pieces, 1); ++k) {
+        const double fa = static_cast<double>(k) / std::max(pieces, 1);
+        const double fb = static_cast<double>(k + 1) / std::max(pieces, 1);
+        const double ta = m.t0 + (m.t1 - m.t0) * fa;
+        const double tb = k + 1 == std::max(pieces, 1) ? m.t1 : m.t0 + (m.t1 - m.t0) * fb;
+        file(static_cast<int>(i), a + (b - a) * fa, a + (b - a) * fb, ta, tb, r);
+      }
+    }
+  }
+  std::sort(filed.begin(), filed.end());
+  std::vector<std::pair<int, int>> pairs;
+  std::vector<const Filed*> active;
+  for (std::size_t begin = 0; begin < filed.size();) {
+    std::size_t end = begin;
+    while (end < filed.size() && filed[end].bucket == filed[begin].bucket) ++end;
+    active.clear();
+    for (std::size_t e = begin; e < end; ++e) {
+      const Filed& f = filed[e];
+      std::erase_if(active, [&](const Filed* x) { return x->t1 < f.t0; });
+      for (const Filed* x : active) {
+        if (x->agent != f.agent)
+          pairs.emplace_back(std::min(x->agent, f.agent), std::max(x->agent, f.agent));
+      }
+      active.push_back(&f);
+    }
+    begin = end;
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
 }  // namespace
 
 ValidationReport validatePlan(const Scenario& scenario, const Plan& plan) {
   ValidationReport report;
-  const std::size_t n = scenario.agents.size();
-  for (std::size_t i = 0; i < n && i < plan.schedule.size(); ++i) {
+  const std::size_t n = std::min(scenario.agents.size(), plan.schedule.size());
+  std::vector<bool> skip(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
     checkShape(scenario.agents[i], plan.schedule[i].trajectory, report);
+    skip[i] = leavesTheMap(scenario, scenario.agents[i], plan.schedule[i].trajectory, report);
   }
   // Walls and the map border.
-  for (std::size_t i = 0; i < n && i < plan.schedule.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (skip[i]) continue;
     const Agent& agent = scenario.agents[i];
     const auto& pts = plan.schedule[i].trajectory.points;
     for (std::size_t k = 0; k < pts.size(); ++k) {
@@ -80,51 +181,7 @@ ValidationReport validatePlan(const Scenario& scenario, const Plan& plan) {
       }
     }
   }
-  // Agent pairs: bucket every piece by (time slot, cell) and test only pairs that share a bucket.
-  double horizon = 0.0;
-  for (const AgentPlan& a : plan.schedule) horizon = std::max(horizon, a.trajectory.endTime());
-  const double slot = 1.0;
-  const int w = scenario.map.width() + 2;  // one ring of cells outside the map
-  std::vector<std::pair<long long, int>> filed;
-  for (std::size_t i = 0; i < n && i < plan.schedule.size(); ++i) {
-    const double r = scenario.agents[i].radius;
-    for (const Motion& m : motionsOf(plan.schedule[i].trajectory, horizon + slot)) {
-      const long long k0 = static_cast<long long>(std::floor(m.t0 / slot));
-      const long long k1 = static_cast<long long>(std::floor(m.t1 / slot));
-      for (long long k = k0; k <= k1; ++k) {
-        const double ta = std::max(m.t0, k * slot), tb = std::min(m.t1, (k + 1) * slot);
-        const Vec2 pa = m.at(ta), pb = m.at(tb);
-        const Vec2 lo = pa.cwiseMin(pb).array() - r, hi = pa.cwiseMax(pb).array() + r;
-        const int x0 = std::clamp(static_cast<int>(std::floor(lo.x() + 0.5)), -1, w - 2);
-        const int x1 = std::clamp(static_cast<int>(std::floor(hi.x() + 0.5)), -1, w - 2);
-        const int y0 =
-            std::clamp(static_cast<int>(std::floor(lo.y() + 0.5)), -1, scenario.map.height());
-        const int y1 =
-            std::clamp(static_cast<int>(std::floor(hi.y() + 0.5)), -1, scenario.map.height());
-        for (int y = y0; y <= y1; ++y) {
-          for (int x = x0; x <= x1; ++x) {
-            const long long cell = static_cast<long long>(y + 1) * w + (x + 1);
-            filed.emplace_back(k * (static_cast<long long>(w) * (scenario.map.height() + 2)) + cell,
-                               static_cast<int>(i));
-          }
-        }
-      }
-    }
-  }
-  std::sort(filed.begin(), filed.end());
-  filed.erase(std::unique(filed.begin(), filed.end()), filed.end());
-  std::vector<std::pair<int, int>> pairs;
-  for (std::size_t s = 0; s < filed.size();) {
-    std::size_t e = s;
-    while (e < filed.size() && filed[e].first == filed[s].first) ++e;
-    for (std::size_t p = s; p < e; ++p) {
-      for (std::size_t q = p + 1; q < e; ++q) pairs.emplace_back(filed[p].second, filed[q].second);
-    }
-    s = e;
-  }
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  for (const auto& [i, j] : pairs) {
+  for (const auto& [i, j] : candidatePairs(scenario, plan, skip)) {
     const auto contact = firstContact(plan.schedule[i].trajectory, scenario.agents[i].radius,
                                       plan.schedule[j].trajectory, scenario.agents[j].radius);
     if (!contact) continue;
@@ -154,6 +211,16 @@ ValidationReport validatePlan(const Scenario& scenario, const Plan& plan) {
   compare("flowtime", report.flowtime);
   compare("makespan", report.makespan);
   return report;
+}
+
+std::vector<std::string> scheduleErrors(const Scenario& scenario, const Plan& plan) {
+  ValidationReport report;
+  const std::size_t n = std::min(scenario.agents.size(), plan.schedule.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    checkShape(scenario.agents[i], plan.schedule[i].trajectory, report);
+    leavesTheMap(scenario, scenario.agents[i], plan.schedule[i].trajectory, report);
+  }
+  return report.errors;
 }
 
 std::string describe(const Conflict& c, const Scenario& scenario) {

@@ -51,7 +51,15 @@ WellFormedReport checkWellFormed(const Scenario& s) {
     endpoint[map.index(a.start)] = 1;
     endpoint[map.index(a.goal)] = 1;
     owner.emplace(map.index(a.start), "start " + toString(a.start) + " of agent '" + a.name + "'");
-    owner.emplace(map.index(a.goal), "goal " + toString(a.goal) + " of agent '" + a.name + "'");
+  }
+  // The definition asks for 2N distinct endpoints: no goal may be any agent's start.
+  for (const Agent& a : s.agents) {
+    const std::string goal = "goal " + toString(a.goal) + " of agent '" + a.name + "'";
+    if (auto it = owner.find(map.index(a.goal)); it != owner.end()) {
+      return {false, "the " + goal + " is also the " + it->second +
+                         " (the endpoints must be 2N distinct cells)"};
+    }
+    owner.emplace(map.index(a.goal), goal);
   }
   std::vector<int> label;
   labelComponents(map, endpoint, label);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <limits>
 #include <string>
 
 #include "contact_log.hpp"
@@ -78,8 +79,11 @@ SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions&
   double horizon = 0.0;
   for (const AgentPlan& a : executed.schedule) horizon = std::max(horizon, a.trajectory.endTime());
   const double dt = 1.0 / options.hz;
-  const long long steps = static_cast<long long>(std::ceil(horizon * options.hz - 1e-9));
-  if (steps + 1 > options.maxSteps) {
+  // Compared as a double first: a delay of 1e17 s would overflow the integer step count.
+  const double stepsNeeded = std::ceil(horizon * options.hz - 1e-9);
+  const long long steps = stepsNeeded < 9e18 ? static_cast<long long>(stepsNeeded)
+                                             : std::numeric_limits<long long>::max() - 1;
+  if (!(stepsNeeded + 1 <= static_cast<double>(options.maxSteps))) {
     throw InputError("plan", "lasting " + std::to_string(horizon) + " s it needs " +
                                  std::to_string(steps) + " steps, more than the limit of " +
                                  std::to_string(options.maxSteps));

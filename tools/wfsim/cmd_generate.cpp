@@ -2,6 +2,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "inputs.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/plan.hpp"
 #include "wfsim/wfi.hpp"
@@ -22,10 +23,11 @@ void addGenerateCommand(CLI::App& app, Registry& registry) {
   sub->add_option("--agents", opt->agents, "Number of agents")
       ->required()
       ->check(CLI::PositiveNumber);
-  sub->add_option("--seed", opt->seed, "Random seed");
+  sub->add_option("--seed", opt->seed, "Random seed")->capture_default_str();
   sub->add_option("--layout", opt->layout,
                   "random, or warehouse (starts at the margins, goals beside shelves)")
-      ->check(CLI::IsMember({"random", "warehouse"}));
+      ->check(CLI::IsMember({"random", "warehouse"}))
+      ->capture_default_str();
   sub->add_option("-o,--output", opt->output, "Scenario YAML to write (default: standard output)");
   registry.add(sub, [opt] {
     const GridMap map = loadMovingAiMap(opt->map);
@@ -52,18 +54,18 @@ void addGenerateCommand(CLI::App& app, Registry& registry) {
 }
 
 void addCheckWfiCommand(CLI::App& app, Registry& registry) {
-  auto scenario = std::make_shared<std::string>();
+  auto input = std::make_shared<InputOptions>();
   CLI::App* sub =
       app.add_subcommand("check-wfi", "Say whether a scenario is a well-formed infrastructure");
-  sub->add_option("scenario", *scenario, "Scenario YAML or .scen")->required();
-  registry.add(sub, [scenario] {
-    const Scenario s = loadScenario(*scenario);
+  addInputOptions(sub, *input, false);
+  registry.add(sub, [input] {
+    const Scenario s = loadInputScenario(*input);
     const WellFormedReport r = checkWellFormed(s);
     if (r.wellFormed) {
-      std::cout << *scenario << ": well-formed (" << s.agents.size() << " agents)\n";
+      std::cout << input->scenario << ": well-formed (" << s.agents.size() << " agents)\n";
       return kExitOk;
     }
-    std::cout << *scenario << ": not well-formed: " << r.problem << "\n";
+    std::cout << input->scenario << ": not well-formed: " << r.problem << "\n";
     return kExitPlanningFailed;
   });
 }

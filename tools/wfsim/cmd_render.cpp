@@ -3,6 +3,8 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "inputs.hpp"
+#include "output_guard.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/render/renderer.hpp"
 #include "wfsim/sim/simulator.hpp"
@@ -25,8 +27,7 @@ void parseSize(const std::string& text, render::RenderOptions& o) {
 
 void addRenderCommand(CLI::App& app, Registry& registry) {
   struct Options {
-    std::string scenario;
-    std::string plan;
+    InputOptions input;
     std::string sim;
     std::string out;
     std::string size = "1280x720";
@@ -36,12 +37,11 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "render", "Draw an execution offscreen: an mp4, a folder of PNG frames, or one PNG (--at)");
-  sub->add_option("scenario", opt->scenario, "Scenario YAML or .scen")->required();
-  sub->add_option("plan", opt->plan, "Plan YAML")->required();
+  addInputOptions(sub, opt->input, true);
   sub->add_option("--sim", opt->sim,
                   "Simulation result: robots in contact are drawn red, and moved as executed "
                   "(its delays and slowdowns)");
-  sub->add_option("-o,--out", opt->out, "OUT.mp4, DIR/ for PNG frames, or still.png with --at")
+  sub->add_option("-o,--output", opt->out, "OUT.mp4, DIR/ for PNG frames, or still.png with --at")
       ->required();
   sub->add_option("--at", opt->at, "Render the one frame at this time (seconds) to a PNG");
   sub->add_option("--fps", opt->render.fps, "Frames per second of video")->capture_default_str();
@@ -61,9 +61,10 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
     if (!still && out.extension() == ".png") {
       throw InputError("-o", "a video is OUT.mp4 or DIR/; give --at T for one PNG");
     }
-    const Scenario s = loadScenario(opt->scenario);
-    Plan plan = readPlanFile(opt->plan);
-    matchScheduleToScenario(plan, s, opt->plan);
+    const TemporaryOutputGuard guard(out);  // no partial .OUT.XXXXXX left on INT or TERM
+    LoadedRun run = loadScenarioAndPlan(opt->input, true);
+    const Scenario& s = run.scenario;
+    Plan& plan = run.plan;
     std::optional<sim::SimResult> contacts;
     if (!opt->sim.empty()) {
       contacts = sim::readSimResultFile(opt->sim, s);

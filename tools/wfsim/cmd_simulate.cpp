@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "inputs.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/sim/simulator.hpp"
 
@@ -48,8 +49,7 @@ int agentIndex(const Scenario& s, const std::string& who) {
 
 void addSimulateCommand(CLI::App& app, Registry& registry) {
   struct Options {
-    std::string scenario;
-    std::string plan;
+    InputOptions input;
     std::string mode = "detect";
     std::string output;
     bool failOnContact = false;
@@ -60,26 +60,32 @@ void addSimulateCommand(CLI::App& app, Registry& registry) {
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "simulate", "Execute a plan with Box2D disc robots and count the contacts");
-  sub->add_option("scenario", opt->scenario, "Scenario YAML or .scen")->required();
-  sub->add_option("plan", opt->plan, "Plan YAML")->required();
-  sub->add_option("--hz", opt->sim.hz, "Physics steps per second")->check(CLI::Range(1.0, 1e5));
+  addInputOptions(sub, opt->input, true);
+  sub->add_option("--hz", opt->sim.hz, "Physics steps per second")
+      ->check(CLI::Range(1.0, 1e5))
+      ->capture_default_str();
   sub->add_option("--mode", opt->mode,
                   "detect (robots stay on their reference, overlaps are counted) or physical "
                   "(robots push each other)")
-      ->check(CLI::IsMember({"detect", "physical"}));
-  sub->add_option("--tolerance", opt->sim.tolerance, "Overlap depth that counts as a contact")
-      ->check(CLI::Range(0.0, 0.5));
+      ->check(CLI::IsMember({"detect", "physical"}))
+      ->capture_default_str();
+  sub->add_option("--tolerance", opt->sim.tolerance,
+                  "Box2D overlap depth that counts as a contact (sampled at each step; the exact "
+                  "check of validate and the planners uses 1e-6)")
+      ->check(CLI::Range(0.0, 0.5))
+      ->capture_default_str();
   sub->add_option("-o,--output", opt->output, "Result YAML to write");
   sub->add_flag("--fail-on-contact", opt->failOnContact, "Exit with 3 when any contact occurred");
-  sub->add_option("--delay", opt->delays, "AGENT:T:D, the agent stops at time T for D")
+  sub->add_option("--delay", opt->delays,
+                  "AGENT:T:D, the agent stops at time T for D (repeatable: --delay A --delay B)")
       ->allow_extra_args(false)
       ->take_all();
   sub->add_option("--slowdown", opt->slowdown,
                   "P:FACTOR:SEED, each robot runs FACTOR times slower with probability P");
   registry.add(sub, [opt] {
-    const Scenario s = loadScenario(opt->scenario);
-    Plan plan = readPlanFile(opt->plan);
-    matchScheduleToScenario(plan, s, opt->plan);
+    const LoadedRun run = loadScenarioAndPlan(opt->input, true);
+    const Scenario& s = run.scenario;
+    const Plan& plan = run.plan;
     sim::SimOptions o = opt->sim;
     o.mode = opt->mode == "physical" ? sim::Mode::kPhysical : sim::Mode::kDetect;
     for (const std::string& d : opt->delays) {

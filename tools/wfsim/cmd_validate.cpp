@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "inputs.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/validator.hpp"
 
@@ -8,20 +9,19 @@ namespace wfsim::cli {
 
 void addValidateCommand(CLI::App& app, Registry& registry) {
   struct Options {
-    std::string scenario;
-    std::string plan;
+    InputOptions input;
     bool quiet = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "validate", "Check a plan exactly: starts, goals, speed, walls, collisions");
-  sub->add_option("scenario", opt->scenario, "Scenario YAML or .scen")->required();
-  sub->add_option("plan", opt->plan, "Plan YAML")->required();
+  addInputOptions(sub, opt->input, true);
   sub->add_flag("-q,--quiet", opt->quiet, "Print only the verdict");
   registry.add(sub, [opt] {
-    const Scenario s = loadScenario(opt->scenario);
-    Plan plan = readPlanFile(opt->plan);
-    matchScheduleToScenario(plan, s, opt->plan);
+    // A schedule that does not fit is reported here, as errors with exit 3, not refused.
+    const LoadedRun run = loadScenarioAndPlan(opt->input, false);
+    const Scenario& s = run.scenario;
+    const Plan& plan = run.plan;
     const ValidationReport r = validatePlan(s, plan);
     if (!opt->quiet) {
       for (const std::string& e : r.errors) std::cout << "error: " << e << "\n";

@@ -13,6 +13,7 @@ enum ExitCode : int {
   kExitConflict = 3,
   kExitTimeLimit = 4,
   kExitMissingTool = 5,
+  kExitMemoryLimit = 6,
 };
 
 // Malformed or impossible input. what() is one line: "<where>: <problem>".

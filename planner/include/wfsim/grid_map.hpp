@@ -26,10 +26,19 @@ inline Vec2 centerOf(Cell c) {
 // "(x, y)", as every message names a cell.
 std::string toString(Cell c);
 
+// The most cells a map may have (the inline and the MovingAI reader refuse more), so that a cell
+// index always fits an int.
+inline constexpr long long kMaxCells = 100'000'000;
+// The most cells along one side.
+inline constexpr int kMaxSide = 100'000;
+
 class GridMap {
  public:
   GridMap() = default;
-  GridMap(int width, int height) : width_(width), height_(height), blocked_(width * height, 0) {}
+  // Throws InputError when the size is negative or above kMaxCells.
+  GridMap(int width, int height);
+  // Takes the blocked mask row by row (width * height entries, nonzero = blocked).
+  GridMap(int width, int height, std::vector<std::uint8_t> blocked);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -41,6 +50,7 @@ class GridMap {
   bool free(Cell c) const { return !blocked(c); }
   void setBlocked(Cell c, bool value) { blocked_[index(c)] = value ? 1 : 0; }
 
+  // Never overflows: width * height <= kMaxCells < INT_MAX.
   int index(Cell c) const { return c.y * width_ + c.x; }
   Cell cellAt(int index) const { return {index % width_, index / width_}; }
 

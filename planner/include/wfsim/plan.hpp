@@ -42,13 +42,16 @@ double makespanOf(const Plan& plan);
 
 // Fills the statistics every plan carries: algorithm, solved, runtime, flowtime, makespan, the
 // lower bounds and the normalised figures.
+// withLowerBounds false leaves the lower bounds and ratios at zero (a failed plan needs none).
 void fillCommonStatistics(Plan& plan, const Scenario& scenario, const std::string& algorithm,
-                          bool solved, double runtimeSeconds);
+                          bool solved, double runtimeSeconds, bool withLowerBounds = true);
 
 void writePlanYaml(std::ostream& out, const Plan& plan);
 // Writes to a temporary file beside `path` and renames it, so no half-written plan is left.
 void writePlanFile(const std::filesystem::path& path, const Plan& plan);
 Plan readPlanFile(const std::filesystem::path& path);
+// The same from the text of a plan YAML; `file` names it in messages.
+Plan parsePlanYaml(const std::string& yamlText, const std::string& file);
 
 // Orders the schedule like the scenario's agents; throws InputError when an agent is missing or
 // unknown.

@@ -16,6 +16,9 @@ struct PlannerOptions {
   std::uint64_t seed = 1;
   double timeLimit = kInfinity;  // seconds
   double w = 1.1;                // ecbs suboptimality factor
+  // ECBS: the most memory its tables and constraint tree may hold; beyond it the search stops
+  // with stats "memory_limit_hit".
+  double memoryLimitBytes = 2.0 * (1 << 30);
   std::string reschedule = "none";
 };
 
@@ -26,7 +29,12 @@ class Planner {
   virtual ~Planner() = default;
   virtual std::string name() const = 0;
   virtual Plan solve(const Scenario& scenario, const PlannerOptions& options) = 0;
+  // The largest agent radius the planner's model keeps collision-free.
+  virtual double maxRadius() const { return 0.5; }
 };
+
+// Throws InputError (one line naming the agent) when the planner cannot handle an agent's radius.
+void checkSupported(const Planner& planner, const Scenario& scenario);
 
 std::unique_ptr<Planner> makePlanner(const std::string& algorithm);  // throws InputError
 std::vector<std::string> plannerNames();
@@ -49,7 +57,8 @@ class Deadline {
 // Every agent's start and goal cell except agent `self`'s own, by cell index.
 std::vector<std::uint8_t> endpointMask(const Scenario& scenario, int self);
 
-// A failed plan: solved = false and the message in stats "message".
+// A failed plan: solved = false and the message in stats "message". Its lower bounds are left
+// out (zero), so that a planner that ran out of time returns at once.
 Plan failedPlan(const Scenario& scenario, const std::string& algorithm, double runtime,
                 const std::string& message);
 

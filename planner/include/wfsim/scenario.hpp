@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,9 +27,22 @@ struct Scenario {
 
 // Loads a scenario YAML (.yaml/.yml) or a MovingAI .scen (then agentLimit rows are taken; 0 = all).
 // Throws InputError naming the file, line or field. The result has passed checkScenario.
-Scenario loadScenario(const std::filesystem::path& path, int agentLimit = 0);
+// mapOverride, when set, replaces a .scen's map column (taken relative to the .scen otherwise).
+Scenario loadScenario(const std::filesystem::path& path, int agentLimit = 0,
+                      const std::filesystem::path& mapOverride = {});
 Scenario loadScenarioYaml(const std::filesystem::path& path);
-Scenario loadMovingAiScen(const std::filesystem::path& path, int agentLimit);
+// The same from the text of a scenario YAML; a map file is taken relative to path.
+Scenario parseScenarioYaml(const std::string& yamlText, const std::filesystem::path& path);
+
+// The speeds the model supports: any path on the largest map then takes a finite, exactly
+// representable time far from overflowing.
+inline constexpr double kMinSpeed = 1e-6;
+inline constexpr double kMaxSpeed = 1e6;
+Scenario loadMovingAiScen(const std::filesystem::path& path, int agentLimit,
+                          const std::filesystem::path& mapOverride = {});
+// The same from the text of a .scen; loadMap turns its map column into the map.
+Scenario parseMovingAiScen(const std::string& text, const std::string& file, int agentLimit,
+                           const std::function<GridMap(const std::string&)>& loadMap);
 
 // Rejects starts or goals out of bounds or blocked, duplicates, and endpoints closer than the sum
 // of the two radii. `where` prefixes each message.

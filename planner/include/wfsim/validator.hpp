@@ -30,6 +30,10 @@ struct ValidationReport {
 // (matchScheduleToScenario).
 ValidationReport validatePlan(const Scenario& scenario, const Plan& plan);
 
+// The schedule's shape alone, as validatePlan reports it: each agent starts at t = 0 on its start,
+// ends on its goal, never goes back in time nor above its speed, and stays near the map.
+std::vector<std::string> scheduleErrors(const Scenario& scenario, const Plan& plan);
+
 std::string describe(const Conflict& conflict, const Scenario& scenario);
 
 }  // namespace wfsim

@@ -1,0 +1,3 @@
+map: ok.map
+agents:
+  - {start: [0, 0], goal: [3, 2], {x: 1}: 2}

@@ -1,0 +1,3 @@
+map: /dev/zero
+agents:
+  - {start: [0, 0], goal: [3, 2]}

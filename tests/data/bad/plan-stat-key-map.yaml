@@ -1,0 +1,5 @@
+statistics:
+  {a: 1}: 2
+schedule:
+  agent0:
+    - {x: 0, y: 0, t: 0}

@@ -1,0 +1,5 @@
+map: ok.map
+agents:
+  - {start: [0, 0], goal: [3, 2]}
+---
+map: ok.map

@@ -1,0 +1,47 @@
+# libFuzzer targets for the readers, built with clang on their own:
+#   cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 && cmake --build build-fuzz
+# Only the sources the readers need are compiled, with ASan and UBSan, so that this tree stays
+# small. tests/fuzz/run runs every target (tools/setup --test for a short while).
+cmake_minimum_required(VERSION 3.20)
+project(wfsim_fuzz CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "the fuzz targets need clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
+endif()
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(box2d REQUIRED)
+
+set(root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+set(sanitize -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+
+# The readers, their writers and what they call.
+add_library(fuzz_readers STATIC
+  ${root}/planner/src/grid_map.cpp
+  ${root}/planner/src/input_file.cpp
+  ${root}/planner/src/scenario.cpp
+  ${root}/planner/src/plan.cpp
+  ${root}/planner/src/trajectory.cpp
+  ${root}/planner/src/lower_bounds.cpp)
+target_include_directories(fuzz_readers PUBLIC ${root}/planner/include)
+target_link_libraries(fuzz_readers PUBLIC Eigen3::Eigen yaml-cpp)
+target_compile_options(fuzz_readers PUBLIC ${sanitize} -fsanitize=fuzzer-no-link -O1 -g)
+target_link_options(fuzz_readers PUBLIC ${sanitize})
+
+# The simulation result reader lives with the simulator, which needs Box2D to link.
+file(GLOB sim_sources ${root}/sim/src/*.cpp)
+add_library(fuzz_sim STATIC ${sim_sources})
+target_include_directories(fuzz_sim PUBLIC ${root}/sim/include PRIVATE ${root}/sim/src)
+target_link_libraries(fuzz_sim PUBLIC fuzz_readers box2d::box2d)
+
+foreach(target map scen scenario_yaml plan_yaml sim_result)
+  add_executable(fuzz_${target} fuzz_${target}.cpp)
+  target_link_libraries(fuzz_${target} PRIVATE fuzz_readers)
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
+target_link_libraries(fuzz_sim_result PRIVATE fuzz_sim)

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <sstream>
+
+#include "fuzz_util.hpp"
+#include "wfsim/scenario.hpp"
+
+namespace wfsim::fuzz {
+
+// Writes the scenario with its map inline, reads it back and compares field by field.
+inline void scenarioRoundTrip(Scenario s) {
+  s.mapFile.clear();
+  std::ostringstream out;
+  writeScenarioYaml(out, s);
+  Scenario back;
+  try {
+    back = parseScenarioYaml(out.str(), "written.yaml");
+  } catch (const InputError& e) {
+    roundTripBroken(std::string("the written scenario is refused: ") + e.what(), out.str());
+  }
+  if (back.map.width() != s.map.width() || back.map.height() != s.map.height() ||
+      back.map.blockedMask() != s.map.blockedMask()) {
+    roundTripBroken("the map", out.str());
+  }
+  if (back.agents.size() != s.agents.size()) roundTripBroken("the agent count", out.str());
+  for (std::size_t i = 0; i < s.agents.size(); ++i) {
+    const Agent& a = s.agents[i];
+    const Agent& b = back.agents[i];
+    if (a.name != b.name || a.start != b.start || a.goal != b.goal || a.radius != b.radius ||
+        a.speed != b.speed) {
+      roundTripBroken("agent " + std::to_string(i) + " '" + a.name + "'", out.str());
+    }
+  }
+}
+
+}  // namespace wfsim::fuzz
