@@ -235,9 +235,15 @@ TEST(Hardening, PlanOfAwkwardNamesValidates) {
 // Defect 7: a planner that runs out of time returns at once, lower bounds and all. 10,000 agents
 // took 26 s with --time-limit 0.5; the bound here is loose for a busy machine.
 TEST(Hardening, TimeLimitHoldsOnALargeInstance) {
-  const int side = testing::sanitized() ? 150 : 300;
-  const int agents = testing::sanitized() ? 1500 : 6000;
-  const Scenario s = generateWellFormed(GridMap(side, side), "", agents, 1, Layout::kRandom);
+  // Starts in the top rows, goals in the bottom ones, two cells apart: built at once.
+  const int side = 300;
+  const int agents = testing::sanitized() ? 2000 : 6000;
+  Scenario s;
+  s.map = GridMap(side, side);
+  for (int i = 0; i < agents; ++i) {
+    const int x = 2 * (i % (side / 2)), row = 2 * (i / (side / 2));
+    s.agents.push_back({"agent" + std::to_string(i), {x, row}, {x, side - 1 - row}});
+  }
   for (const char* algo : {"c-repair", "aa-repair", "c-sipp", "ecbs", "naive"}) {
     PlannerOptions o;
     o.timeLimit = 0.2;
@@ -313,6 +319,48 @@ TEST(Hardening, ScenRowsAndMapOverrideCarryOver) {
   EXPECT_EQ(r.exitCode, 0) << r.out;
   r = testing::runWfsim("check-wfi " + scen + " --map " + map + " --agents 1");
   EXPECT_EQ(r.exitCode, 0) << r.out;
+}
+
+}  // namespace
+}  // namespace wfsim
+
+namespace wfsim {
+namespace {
+
+int temporariesOf(const std::filesystem::path& dir, const std::string& name) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    const std::string f = e.path().filename().string();
+    n += f.rfind("." + name + ".", 0) == 0 ? 1 : 0;
+  }
+  return n;
+}
+
+// Defect 11: an interrupted render leaves no hidden partial video, and a stale one from a killed
+// run is removed by the next run of the same output.
+TEST(Hardening, InterruptedRenderLeavesNoTemporary) {
+  if (testing::runCommand("command -v ffmpeg").exitCode != 0) GTEST_SKIP() << "ffmpeg is missing";
+  testing::TempDir dir;
+  for (const char* f : {"good.yaml", "ok.map", "plan-good.yaml"})
+    std::filesystem::copy(kBad / f, dir / f);
+  for (const char* sig : {"INT", "TERM"}) {
+    // A long video (10,000 s of plan at 10x slow motion), interrupted once its temporary exists.
+    const std::string cmd =
+        "cd '" + dir.path().string() + "' && (" + WFSIM_BINARY +
+        " render good.yaml plan-good.yaml --to 10000 --speed 0.1 --size 64x64 -o run.mp4 "
+        ">/dev/null 2>&1 & pid=$!; for i in $(seq 1 200); do ls -a | grep -q '^\\.run\\.mp4\\.' "
+        "&& break; sleep 0.05; done; sleep 0.3; kill -" +
+        sig + " $pid; wait $pid; echo exit $?)";
+    const auto r = testing::runCommand(cmd);
+    EXPECT_NE(r.out.find("exit"), std::string::npos) << r.out;
+    EXPECT_EQ(temporariesOf(dir.path(), "run.mp4"), 0) << sig;
+    EXPECT_FALSE(std::filesystem::exists(dir / "run.mp4")) << sig;
+  }
+  testing::writeText(dir / ".still.png.AbC123", "left by a killed run");
+  const auto r =
+      testing::runWfsim("render good.yaml plan-good.yaml --at 1 -o still.png", dir.path().string());
+  EXPECT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_EQ(temporariesOf(dir.path(), "still.png"), 0);
 }
 
 }  // namespace

@@ -33,9 +33,11 @@ target_link_libraries(fuzz_readers PUBLIC Eigen3::Eigen yaml-cpp)
 target_compile_options(fuzz_readers PUBLIC ${sanitize} -fsanitize=fuzzer-no-link -O1 -g)
 target_link_options(fuzz_readers PUBLIC ${sanitize})
 
-# The simulation result reader lives with the simulator, which needs Box2D to link.
+# The simulation result reader lives with the simulator, which needs Box2D and the geometry of
+# the planner library to link.
 file(GLOB sim_sources ${root}/sim/src/*.cpp)
-add_library(fuzz_sim STATIC ${sim_sources})
+add_library(fuzz_sim STATIC ${sim_sources} ${root}/planner/src/collision.cpp
+  ${root}/planner/src/grid_search.cpp)
 target_include_directories(fuzz_sim PUBLIC ${root}/sim/include PRIVATE ${root}/sim/src)
 target_link_libraries(fuzz_sim PUBLIC fuzz_readers box2d::box2d)
 
