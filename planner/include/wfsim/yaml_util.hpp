@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <set>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,20 +49,89 @@ inline void checkUniqueKeys(const std::string& file, const YAML::Node& node) {
   }
 }
 
-// One YAML document from text, with unique keys; `file` names it in messages.
+// YAML is printable Unicode text: valid UTF-8 with no control character but tab and line ends.
+// Checked before yaml-cpp sees the text, since its parser can loop forever on invalid bytes (the
+// fuzz targets found inputs of 17 bytes that hang yaml-cpp 0.7).
+inline void checkYamlText(const std::string& text, const std::string& file) {
+  int line = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') ++line;
+    if (c < 0x80) {
+      if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) {
+        throw InputError(file + ":" + std::to_string(line),
+                         "control character " + std::to_string(c) + " in YAML text");
+      }
+      ++i;
+      continue;
+    }
+    // Lead byte: the sequence length and the smallest code point it may encode.
+    const int n = c >= 0xC2 && c <= 0xDF   ? 2
+                  : c >= 0xE0 && c <= 0xEF ? 3
+                  : c >= 0xF0 && c <= 0xF4 ? 4
+                                           : 0;
+    bool ok = n > 0 && i + n <= text.size();
+    unsigned code = n == 2 ? c & 0x1F : n == 3 ? c & 0x0F : c & 0x07;
+    for (int k = 1; ok && k < n; ++k) {
+      const auto d = static_cast<unsigned char>(text[i + k]);
+      ok = (d & 0xC0) == 0x80;
+      code = (code << 6) | (d & 0x3F);
+    }
+    ok = ok && !(n == 3 && (code < 0x800 || (code >= 0xD800 && code <= 0xDFFF))) &&
+         !(n == 4 && (code < 0x10000 || code > 0x10FFFF));
+    if (!ok) throw InputError(file + ":" + std::to_string(line), "the text is not valid UTF-8");
+    i += static_cast<std::size_t>(n);
+  }
+}
+
+// The line of a second document's start, or 0: a "---" marker after content, or content after a
+// "..." marker. Document markers stand at column 0, so the lines tell.
+inline int secondDocumentLine(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  int lineNo = 0;
+  bool content = false, ended = false;
+  auto marker = [&](const char* m) {
+    return line.rfind(m, 0) == 0 &&
+           (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+  };
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (marker("---")) {
+      if (content || ended) return lineNo;
+      content = true;  // what follows the marker on its line belongs to the first document
+      continue;
+    }
+    if (marker("...")) {
+      ended = true;
+      continue;
+    }
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    if (line[0] == '%' && !content) continue;  // a directive
+    if (ended) return lineNo;
+    content = true;
+  }
+  return 0;
+}
+
+// One YAML document from text, with unique keys; `file` names it in messages. Not YAML::LoadAll:
+// it loops forever on some malformed input (a stray '}', found by the fuzz targets).
 inline YAML::Node loadText(const std::string& text, const std::string& file) {
-  std::vector<YAML::Node> docs;
+  checkYamlText(text, file);
+  if (const int line = secondDocumentLine(text)) {
+    throw InputError(file + ":" + std::to_string(line), "a second YAML document");
+  }
+  YAML::Node doc;
   try {
-    docs = YAML::LoadAll(text);
+    doc = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(file + ":" + std::to_string(e.mark.line + 1), "YAML syntax error: " + e.msg);
   } catch (const YAML::Exception& e) {
     throw InputError(file, std::string("YAML error: ") + e.what());
   }
-  if (docs.size() > 1) throw InputError(where(file, docs[1]), "a second YAML document");
-  if (docs.empty()) return YAML::Node();
-  checkUniqueKeys(file, docs.front());
-  return docs.front();
+  checkUniqueKeys(file, doc);
+  return doc;
 }
 
 // Whole YAML files the project reads are at most this large.

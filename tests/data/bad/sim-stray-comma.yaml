@@ -1,0 +1,3 @@
+# wfsimaabilit1: 0.5:
+  , _list:
+  []
