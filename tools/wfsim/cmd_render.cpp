@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "output_guard.hpp"
 #include "run_files.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/render/renderer.hpp"
@@ -51,8 +52,7 @@ int findAgent(const Scenario& s, const std::string& name, const std::string& fil
 
 void addRenderCommand(CLI::App& app, Registry& registry) {
   struct Options {
-    std::string scenario;
-    std::string plan;
+    InputOptions input;
     std::string sim;
     std::string out;
     std::string size;
@@ -64,12 +64,11 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "render", "Draw an execution offscreen: an mp4, a folder of PNG frames, or one PNG (--at)");
-  sub->add_option("scenario", opt->scenario, "Scenario YAML or .scen")->required();
-  sub->add_option("plan", opt->plan, "Plan YAML")->required();
+  addInputOptions(sub, opt->input, true);
   sub->add_option("--sim", opt->sim,
                   "Simulation result: robots in contact are drawn red, and moved as executed "
                   "(its delays and slowdowns)");
-  sub->add_option("-o,--out", opt->out, "OUT.mp4, DIR/ for PNG frames, or still.png with --at")
+  sub->add_option("-o,--output", opt->out, "OUT.mp4, DIR/ for PNG frames, or still.png with --at")
       ->required();
   sub->add_option("--at", opt->at, "Render the one frame at this time (seconds) to a PNG");
   sub->add_option("--fps", opt->render.fps, "Frames per second of video")->capture_default_str();
@@ -96,12 +95,13 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
     if (!still && out.extension() == ".png") {
       throw InputError("-o", "a video is OUT.mp4 or DIR/; give --at T for one PNG");
     }
-    const ShownRun run = loadShownRun(opt->scenario, opt->plan, opt->sim, &std::cout);
+    const TemporaryOutputGuard guard(out);  // no partial .OUT.XXXXXX left on INT or TERM
+    const ShownRun run = loadShownRun(opt->input, opt->sim, &std::cout);
     const Scenario& s = run.scenario;
     const Plan& plan = run.plan;
     const sim::SimResult* c = run.contacts();
     if (!opt->zoom.empty()) opt->render.view.zoom = parseZoom(opt->zoom, s.map);
-    if (!opt->follow.empty()) opt->render.view.follow = findAgent(s, opt->follow, opt->scenario);
+    if (!opt->follow.empty()) opt->render.view.follow = findAgent(s, opt->follow, opt->input.scenario);
     if (opt->size.empty()) {
       // Fitted to what is shown, so no half of the frame is empty canvas.
       const render::Region shown = opt->render.view.zoom.value_or(render::mapRegion(s.map));

@@ -99,8 +99,7 @@ std::string viewerData(const Scenario& s, const Plan& plan, const sim::SimResult
 
 void addViewCommand(CLI::App& app, Registry& registry) {
   struct Options {
-    std::string scenario;
-    std::string plan;
+    InputOptions input;
     std::string sim;
     std::string out;
   };
@@ -109,17 +108,16 @@ void addViewCommand(CLI::App& app, Registry& registry) {
       "view",
       "Write one self-contained HTML page that plays the run in a browser: time slider, "
       "play/pause, speed, pan and zoom, click a robot for its path, waits and contacts");
-  sub->add_option("scenario", opt->scenario, "Scenario YAML or .scen")->required();
-  sub->add_option("plan", opt->plan, "Plan YAML")->required();
+  addInputOptions(sub, opt->input, true);
   sub->add_option("--sim", opt->sim,
                   "Simulation result: its contacts are listed and marked, its delays and "
                   "slowdowns applied to the motion");
-  sub->add_option("-o,--out", opt->out, "The page to write, e.g. run.html")->required();
+  sub->add_option("-o,--output", opt->out, "The page to write, e.g. run.html")->required();
   registry.add(sub, [opt] {
-    const ShownRun run = loadShownRun(opt->scenario, opt->plan, opt->sim, nullptr);
+    const ShownRun run = loadShownRun(opt->input, opt->sim, nullptr);
     const Scenario& s = run.scenario;
     const std::optional<sim::SimResult>& result = run.result;
-    const std::string title = opt->plan + (opt->sim.empty() ? "" : " + " + opt->sim);
+    const std::string title = opt->input.plan + (opt->sim.empty() ? "" : " + " + opt->sim);
     const std::string data = viewerData(s, run.plan, run.contacts(), title);
     std::string page = kViewerPage;
     const std::string marker = "/*WFSIM_DATA*/null";

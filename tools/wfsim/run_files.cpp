@@ -2,12 +2,11 @@
 
 namespace wfsim::cli {
 
-ShownRun loadShownRun(const std::string& scenarioPath, const std::string& planPath,
-                      const std::string& simPath, std::ostream* note) {
+ShownRun loadShownRun(const InputOptions& input, const std::string& simPath, std::ostream* note) {
   ShownRun run;
-  run.scenario = loadScenario(scenarioPath);
-  run.plan = readPlanFile(planPath);
-  matchScheduleToScenario(run.plan, run.scenario, planPath);
+  LoadedRun loaded = loadScenarioAndPlan(input, true);
+  run.scenario = std::move(loaded.scenario);
+  run.plan = std::move(loaded.plan);
   if (simPath.empty()) return run;
   run.result = sim::readSimResultFile(simPath, run.scenario);
   const sim::SimResult& r = *run.result;

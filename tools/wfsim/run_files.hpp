@@ -6,6 +6,7 @@
 #include <ostream>
 #include <string>
 
+#include "inputs.hpp"
 #include "wfsim/plan.hpp"
 #include "wfsim/scenario.hpp"
 #include "wfsim/sim/simulator.hpp"
@@ -19,9 +20,9 @@ struct ShownRun {
   const sim::SimResult* contacts() const { return result ? &*result : nullptr; }
 };
 
-// Loads the three files (simPath may be empty). The robots are moved where the run moved them:
-// its delays and slowdowns applied, which `note` is told in one line when given.
-ShownRun loadShownRun(const std::string& scenarioPath, const std::string& planPath,
-                      const std::string& simPath, std::ostream* note);
+// Loads the scenario and plan through the shared loader (a plan that does not fit the scenario is
+// refused) and the simulation result (simPath may be empty). The robots are moved where the run
+// moved them: its delays and slowdowns applied, which `note` is told in one line when given.
+ShownRun loadShownRun(const InputOptions& input, const std::string& simPath, std::ostream* note);
 
 }  // namespace wfsim::cli
