@@ -50,6 +50,10 @@ FrameState frameStateAt(const Scenario& scenario, const Plan& plan, const sim::S
     if (r.finished) ++s.finished;
   }
   if (!contacts) return s;
+  for (const sim::HoldRecord& h : contacts->holds) {
+    if (h.start <= t && t < h.end && h.agent >= 0 && h.agent < n)
+      s.robots[h.agent].heldBy = h.waitsFor;
+  }
   s.haveContacts = true;
   for (const sim::ContactRecord& c : contacts->contacts) {
     if (c.start > t) continue;

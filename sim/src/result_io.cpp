@@ -42,11 +42,13 @@ class Reader {
   std::pair<double, double> pair(const YAML::Node& map, const char* key) const {
     return yamlutil::numberPair(file_, require(map, key), key);
   }
-  int agent(const YAML::Node& map, const char* key) const {
-    const std::string name = text(map, key);
+  int agent(const YAML::Node& map, const char* key) const { return named(require(map, key)); }
+  // The agent a scalar node names.
+  int named(const YAML::Node& node) const {
+    const std::string name = yamlutil::text(file_, node, "agent");
     auto it = agents_.find(name);
     if (it == agents_.end())
-      throw InputError(where(map[key]), "agent '" + name + "' is not in the scenario");
+      throw InputError(where(node), "agent '" + name + "' is not in the scenario");
     return it->second;
   }
 
@@ -74,6 +76,25 @@ void writeSimResultFile(const std::filesystem::path& path, const SimResult& r,
   out << YAML::Key << "steps" << YAML::Value << r.steps;
   out << YAML::Key << "real_time_factor" << YAML::Value << formatNumber(r.realTimeFactor);
   out << YAML::Key << "disagreements" << YAML::Value << r.disagreements;
+  out << YAML::Key << "execution" << YAML::Value << executionName(r.execution);
+  if (r.maxAccel > 0.0) out << YAML::Key << "max_accel" << YAML::Value << formatNumber(r.maxAccel);
+  if (r.maxSpeed > 0.0) out << YAML::Key << "max_speed" << YAML::Value << formatNumber(r.maxSpeed);
+  out << YAML::Key << "all_reached" << YAML::Value << r.allReached;
+  out << YAML::Key << "planned_flowtime" << YAML::Value << formatNumber(r.plannedFlowtime);
+  out << YAML::Key << "executed_flowtime" << YAML::Value << formatNumber(r.executedFlowtime);
+  out << YAML::Key << "planned_makespan" << YAML::Value << formatNumber(r.plannedMakespan);
+  out << YAML::Key << "executed_makespan" << YAML::Value << formatNumber(r.executedMakespan);
+  out << YAML::Key << "held_time" << YAML::Value << formatNumber(r.heldTime);
+  out << YAML::Key << "dependencies" << YAML::Value << r.dependencies;
+  out << YAML::Key << "graph_build_time" << YAML::Value << formatNumber(r.graphBuildTime);
+  if (r.stalls) {
+    out << YAML::Key << "stalls" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "probability" << YAML::Value << formatNumber(r.stalls->probability);
+    out << YAML::Key << "min_duration" << YAML::Value << formatNumber(r.stalls->minDuration);
+    out << YAML::Key << "max_duration" << YAML::Value << formatNumber(r.stalls->maxDuration);
+    out << YAML::Key << "seed" << YAML::Value << r.stalls->seed;
+    out << YAML::EndMap;
+  }
   if (!r.delays.empty()) {
     out << YAML::Key << "delays" << YAML::Value << YAML::BeginSeq;
     for (const Delay& d : r.delays) {
@@ -111,6 +132,44 @@ void writeSimResultFile(const std::filesystem::path& path, const SimResult& r,
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
+  if (!r.agents.empty()) {
+    out << YAML::Key << "agents" << YAML::Value << YAML::BeginMap;
+    for (std::size_t i = 0; i < r.agents.size(); ++i) {
+      const AgentOutcome& a = r.agents[i];
+      out << YAML::Key << name(static_cast<int>(i)) << YAML::Value << YAML::Flow << YAML::BeginMap;
+      out << YAML::Key << "planned_arrival" << YAML::Value << formatNumber(a.plannedArrival);
+      out << YAML::Key << "arrival" << YAML::Value << formatNumber(a.arrival);
+      out << YAML::Key << "held" << YAML::Value << formatNumber(a.held);
+      out << YAML::Key << "reached" << YAML::Value << a.reached;
+      out << YAML::EndMap;
+    }
+    out << YAML::EndMap;
+  }
+  if (r.execution == Execution::kOrdered) {
+    out << YAML::Key << "holds" << YAML::Value << YAML::BeginSeq;
+    for (const HoldRecord& h : r.holds) {
+      out << YAML::Flow << YAML::BeginMap;
+      out << YAML::Key << "agent" << YAML::Value << name(h.agent);
+      out << YAML::Key << "waits_for" << YAML::Value << name(h.waitsFor);
+      out << YAML::Key << "start" << YAML::Value << formatNumber(h.start);
+      out << YAML::Key << "end" << YAML::Value << formatNumber(h.end);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
+  if (!r.executed.empty()) {
+    // The motion as executed, [t, x, y] per waypoint, so that render draws what happened.
+    out << YAML::Key << "executed" << YAML::Value << YAML::BeginMap;
+    for (std::size_t i = 0; i < r.executed.size(); ++i) {
+      out << YAML::Key << name(static_cast<int>(i)) << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      for (const Waypoint& w : r.executed[i].points) {
+        out << YAML::Flow << YAML::BeginSeq << formatNumber(w.t) << formatNumber(w.p.x())
+            << formatNumber(w.p.y()) << YAML::EndSeq;
+      }
+      out << YAML::EndSeq;
+    }
+    out << YAML::EndMap;
+  }
   out << YAML::Key << "disagreement_list" << YAML::Value << YAML::BeginSeq;
   for (const Disagreement& d : r.disagreementList) {
     out << YAML::BeginMap;
@@ -154,6 +213,82 @@ SimResult readSimResultFile(const std::filesystem::path& path, const Scenario& s
   r.steps = in.integer<long long>(root, "steps");
   r.realTimeFactor = in.real(root, "real_time_factor");
   r.disagreements = in.integer(root, "disagreements");
+  if (const YAML::Node e = root["execution"]) {
+    const std::string ex = in.text(root, "execution");
+    if (ex != "timed" && ex != "ordered")
+      throw InputError(in.where(e), "execution must be timed or ordered");
+    r.execution = ex == "timed" ? Execution::kTimed : Execution::kOrdered;
+  }
+  auto optionalReal = [&](const char* key, double& into) {
+    if (root[key]) into = in.real(root, key);
+  };
+  optionalReal("max_accel", r.maxAccel);
+  optionalReal("max_speed", r.maxSpeed);
+  optionalReal("planned_flowtime", r.plannedFlowtime);
+  optionalReal("executed_flowtime", r.executedFlowtime);
+  optionalReal("planned_makespan", r.plannedMakespan);
+  optionalReal("executed_makespan", r.executedMakespan);
+  optionalReal("held_time", r.heldTime);
+  optionalReal("graph_build_time", r.graphBuildTime);
+  if (root["dependencies"]) r.dependencies = in.integer<long long>(root, "dependencies");
+  if (root["all_reached"]) r.allReached = in.integer<bool>(root, "all_reached");
+  if (const YAML::Node n = root["stalls"]) {
+    const Stalls st{in.real(n, "probability"), in.real(n, "min_duration"),
+                    in.real(n, "max_duration"), in.integer<std::uint64_t>(n, "seed")};
+    if (!(st.probability >= 0.0 && st.probability <= 1.0 && st.minDuration >= 0.0 &&
+          st.maxDuration >= st.minDuration && std::isfinite(st.maxDuration))) {
+      throw InputError(in.where(n), "the stalls need a probability in [0, 1], 0 <= DMIN <= DMAX");
+    }
+    r.stalls = st;
+  }
+  if (const YAML::Node map = root["agents"]) {
+    if (!map.IsMap()) throw InputError(in.where(map), "'agents' must be a mapping");
+    r.agents.resize(scenario.agents.size());
+    for (const auto& kv : map) {
+      const int index = in.named(kv.first);
+      AgentOutcome& a = r.agents[index];
+      a.plannedArrival = in.real(kv.second, "planned_arrival");
+      a.arrival = in.real(kv.second, "arrival");
+      a.held = in.real(kv.second, "held");
+      a.reached = in.integer<bool>(kv.second, "reached");
+    }
+  }
+  if (const YAML::Node list = root["holds"]) {
+    if (!list.IsSequence()) throw InputError(in.where(list), "'holds' must be a list");
+    for (const YAML::Node& n : list) {
+      const HoldRecord h{in.agent(n, "agent"), in.agent(n, "waits_for"), in.real(n, "start"),
+                         in.real(n, "end")};
+      if (!(h.start <= h.end && std::isfinite(h.end)))
+        throw InputError(in.where(n), "a hold's 'start' and 'end' must be finite, start <= end");
+      r.holds.push_back(h);
+    }
+  }
+  if (const YAML::Node map = root["executed"]) {
+    if (!map.IsMap()) throw InputError(in.where(map), "'executed' must be a mapping");
+    r.executed.resize(scenario.agents.size());
+    std::vector<bool> seen(scenario.agents.size(), false);
+    for (const auto& kv : map) {
+      const int index = in.named(kv.first);
+      if (!kv.second.IsSequence() || kv.second.size() == 0)
+        throw InputError(in.where(kv.second), "the executed motion must be a list of [t, x, y]");
+      Trajectory& tr = r.executed[index];
+      for (const YAML::Node& w : kv.second) {
+        if (!w.IsSequence() || w.size() != 3)
+          throw InputError(in.where(w), "an executed waypoint must be [t, x, y]");
+        const double t = yamlutil::number(file, w[0], "t"), x = yamlutil::number(file, w[1], "x"),
+                     y = yamlutil::number(file, w[2], "y");
+        if (!tr.points.empty() && t < tr.points.back().t)
+          throw InputError(in.where(w), "the executed motion goes back in time");
+        tr.points.push_back({t, Vec2(x, y)});
+      }
+      seen[index] = true;
+    }
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      if (!seen[i])
+        throw InputError(in.where(map),
+                         "no executed motion for agent '" + scenario.agents[i].name + "'");
+    }
+  }
   if (const YAML::Node list = root["delays"]) {
     if (!list.IsSequence()) throw InputError(in.where(list), "'delays' must be a list");
     for (const YAML::Node& n : list) {

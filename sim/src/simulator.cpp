@@ -4,9 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <optional>
 #include <string>
 
 #include "contact_log.hpp"
+#include "ordered_executor.hpp"
 #include "physics_world.hpp"
 #include "reference.hpp"
 #include "swept_check.hpp"
@@ -67,40 +69,96 @@ std::string modeName(Mode mode) {
   return mode == Mode::kDetect ? "detect" : "physical";
 }
 
+namespace {
+
+std::vector<RobotDisturbance> disturbancesOf(const Plan& plan, const SimOptions& o) {
+  const int n = static_cast<int>(plan.schedule.size());
+  std::vector<RobotDisturbance> out(n);
+  if (o.slowdown) {
+    const std::vector<bool> slowed = drawSlowdown(n, *o.slowdown);
+    for (int i = 0; i < n; ++i) out[i].factor = slowed[i] ? o.slowdown->factor : 1.0;
+  }
+  if (o.stalls) {
+    auto stalls = drawStalls(plan, *o.stalls);
+    for (int i = 0; i < n; ++i) out[i].stalls = std::move(stalls[i]);
+  }
+  for (const Delay& d : o.delays) {
+    checkDelay(d, n);
+    out[d.agent].delays.push_back(d);
+  }
+  return out;
+}
+
+void checkExecution(const SimOptions& o) {
+  for (const auto& [value, flag] :
+       {std::pair{o.maxAccel, "--max-accel"}, {o.maxSpeed, "--max-speed"}}) {
+    if (!(value >= 0.0 && std::isfinite(value)))
+      throw InputError(flag, "the limit must be a finite number > 0");
+    if (value > 0.0 && o.mode != Mode::kPhysical)
+      throw InputError(flag, "limits a body's dynamics, so it needs --mode physical");
+  }
+}
+
+}  // namespace
+
+std::string executionName(Execution execution) {
+  return execution == Execution::kTimed ? "timed" : "ordered";
+}
+
 SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions& options) {
   checkOptions(options);
+  checkExecution(options);
   checkSchedule(scenario, plan);
   const auto clockStart = std::chrono::steady_clock::now();
   const std::clock_t cpuStart = std::clock();
-  const Plan executed = applyFaults(plan, options);
   const int n = static_cast<int>(scenario.agents.size());
-
-  double horizon = 0.0;
-  for (const AgentPlan& a : executed.schedule) horizon = std::max(horizon, a.trajectory.endTime());
+  const bool ordered = options.execution == Execution::kOrdered;
   const double dt = 1.0 / options.hz;
-  const long long steps = static_cast<long long>(std::ceil(horizon * options.hz - 1e-9));
-  if (steps + 1 > options.maxSteps) {
-    throw InputError("plan", "lasting " + std::to_string(horizon) + " s it needs " +
-                                 std::to_string(steps) + " steps, more than the limit of " +
-                                 std::to_string(options.maxSteps));
-  }
+  SimResult result;
 
+  // Timed: the schedule with its faults applied, played against the clock.
+  Plan executed;
+  long long steps = 0;
   std::vector<ReferenceCursor> refs;
-  std::vector<Vec2> prev(n), cur(n), target(n);
-  for (int i = 0; i < n; ++i) {
-    refs.emplace_back(executed.schedule[i].trajectory);
-    prev[i] = target[i] = refs[i].at(0.0);
+  // Ordered: the dependency graph and the executor that applies the faults online.
+  std::optional<DependencyGraph> graph;
+  std::optional<OrderedExecutor> executor;
+  std::vector<Vec2> prev(n), cur(n), target(n), velocity(n, Vec2::Zero());
+  std::vector<double> slack;
+  if (ordered) {
+    graph.emplace(scenario, plan);
+    result.dependencies = static_cast<long long>(graph->dependencies().size());
+    result.graphBuildTime = graph->buildSeconds();
+    executor.emplace(*graph, disturbancesOf(plan, options),
+                     Limits{options.maxAccel, options.maxSpeed});
+    for (int i = 0; i < n; ++i) prev[i] = target[i] = executor->position(i);
+    if (options.mode == Mode::kPhysical) slack.assign(n, 0.0);
+  } else {
+    executed = applyFaults(plan, options);
+    double horizon = 0.0;
+    for (const AgentPlan& a : executed.schedule)
+      horizon = std::max(horizon, a.trajectory.endTime());
+    steps = static_cast<long long>(std::ceil(horizon * options.hz - 1e-9));
+    if (steps + 1 > options.maxSteps) {
+      throw InputError("plan", "lasting " + std::to_string(horizon) + " s it needs " +
+                                   std::to_string(steps) + " steps, more than the limit of " +
+                                   std::to_string(options.maxSteps));
+    }
+    for (int i = 0; i < n; ++i) {
+      refs.emplace_back(executed.schedule[i].trajectory);
+      prev[i] = target[i] = refs[i].at(0.0);
+    }
   }
   PhysicsWorld world(scenario, prev, options.mode);
   ContactLog log;
   SweptCheck swept(scenario, world.boxes(), options.tolerance);
-  SimResult result;
   std::vector<PairSample> samples;
 
   // Box2D pairs shapes at the first step; a zero-length step samples the start.
   world.step(0.0);
   for (int i = 0; i < n; ++i) cur[i] = world.position(i);
-  for (long long k = 0;; ++k) {
+  long long k = 0;
+  for (;; ++k) {
     const double t = static_cast<double>(k) / options.hz;
     // A pair in which nothing moved keeps its depth; only an open contact needs it again.
     auto moved = [&](int i) { return k == 0 || prev[i] != cur[i]; };
@@ -121,21 +179,34 @@ SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions&
       log.observe(key, t, r);
     }
     log.endSample();
-    if (k == steps) break;
+    if (ordered ? executor->done() || executor->stuck() || k + 1 >= options.maxSteps : k == steps)
+      break;
 
     const double next = static_cast<double>(k + 1) / options.hz;
+    if (ordered) {
+      for (int i = 0; i < static_cast<int>(slack.size()); ++i)
+        slack[i] = (cur[i] - target[i]).norm();
+      executor->step(t, next, slack);
+    }
     for (int i = 0; i < n; ++i) {
-      const Vec2 goal = refs[i].at(next);
+      const Vec2 goal = ordered ? executor->position(i) : refs[i].at(next);
       const bool resting = goal == target[i] && (goal - cur[i]).norm() < kParkDistance;
       target[i] = goal;
       if (resting) {
         world.park(i);
+        velocity[i] = Vec2::Zero();
         continue;
       }
       // Dead-beat: the velocity that lands the body on its reference at the end of the step.
       Vec2 v = (goal - cur[i]) / dt;
-      if (options.mode == Mode::kPhysical)
+      if (options.mode == Mode::kPhysical) {
         v = clampedNorm(v, kCatchUpSpeedFactor * scenario.agents[i].speed);
+        // A real drive: its acceleration and speed are bounded, so the body lags.
+        if (options.maxAccel > 0.0)
+          v = velocity[i] + clampedNorm(v - velocity[i], options.maxAccel * dt);
+        if (options.maxSpeed > 0.0) v = clampedNorm(v, options.maxSpeed);
+      }
+      velocity[i] = v;
       world.setVelocity(i, v);
     }
     world.step(dt);
@@ -149,8 +220,8 @@ SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions&
   result.contacts = log.finish();
   for (const ContactRecord& c : result.contacts)
     ++(c.b >= 0 ? result.robotContacts : result.wallContacts);
-  result.steps = steps;
-  result.simulatedTime = static_cast<double>(steps) / options.hz;
+  result.steps = k;
+  result.simulatedTime = static_cast<double>(k) / options.hz;
   result.wallTime = std::max(
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count(), 1e-9);
   result.cpuTime = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
@@ -160,13 +231,44 @@ SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions&
   result.tolerance = options.tolerance;
   result.delays = options.delays;
   result.slowdown = options.slowdown;
+  result.stalls = options.stalls;
+  result.execution = options.execution;
+  result.maxAccel = options.maxAccel;
+  result.maxSpeed = options.maxSpeed;
+  result.plannedFlowtime = flowtimeOf(plan);
+  result.plannedMakespan = makespanOf(plan);
+  result.agents.resize(n);
+  if (ordered) result.executed = executor->executed();
+  for (int i = 0; i < n; ++i) {
+    AgentOutcome& a = result.agents[i];
+    a.plannedArrival = plan.schedule[i].trajectory.arrivalTime();
+    if (ordered) {
+      a.reached = executor->reached(i);
+      a.arrival = executor->arrival(i);
+      a.held = executor->heldTime(i);
+    } else {
+      a.arrival = executed.schedule[i].trajectory.arrivalTime();
+    }
+    result.allReached = result.allReached && a.reached;
+    result.executedFlowtime += a.arrival;
+    result.executedMakespan = std::max(result.executedMakespan, a.arrival);
+    result.heldTime += a.held;
+  }
+  if (ordered) result.holds = executor->holds();
   return result;
 }
 
 Plan executedReference(const Plan& plan, const SimResult& result) {
+  if (!result.executed.empty()) {
+    Plan out = plan;
+    for (std::size_t i = 0; i < out.schedule.size() && i < result.executed.size(); ++i)
+      out.schedule[i].trajectory = result.executed[i];
+    return out;
+  }
   SimOptions faults;
   faults.delays = result.delays;
   faults.slowdown = result.slowdown;
+  faults.stalls = result.stalls;
   return applyFaults(plan, faults);
 }
 
@@ -179,7 +281,20 @@ std::string summaryLine(const SimResult& r) {
                 modeName(r.mode).c_str(), r.robotContacts + r.wallContacts, r.robotContacts,
                 r.wallContacts, r.steps, r.hz, r.simulatedTime, r.wallTime, r.cpuTime,
                 r.realTimeFactor, r.maxTrackingError, r.disagreements);
-  return buf;
+  std::string line = buf;
+  if (r.execution == Execution::kOrdered) {
+    int reached = 0;
+    for (const AgentOutcome& a : r.agents) reached += a.reached ? 1 : 0;
+    std::snprintf(buf, sizeof buf,
+                  "; ordered: %lld dependencies built in %.2f ms, held %.3f s in total, flowtime "
+                  "%.6g executed / %.6g planned, makespan %.6g / %.6g, %d of %zu robots reached "
+                  "their goals",
+                  r.dependencies, r.graphBuildTime * 1e3, r.heldTime, r.executedFlowtime,
+                  r.plannedFlowtime, r.executedMakespan, r.plannedMakespan, reached,
+                  r.agents.size());
+    line += buf;
+  }
+  return line;
 }
 
 }  // namespace wfsim::sim

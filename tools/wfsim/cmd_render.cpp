@@ -68,7 +68,8 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
     if (!opt->sim.empty()) {
       contacts = sim::readSimResultFile(opt->sim, s);
       // Draw the robots where the run moved them: its delays and slowdowns applied.
-      if (!contacts->delays.empty() || contacts->slowdown) {
+      if (!contacts->delays.empty() || contacts->slowdown || contacts->stalls ||
+          !contacts->executed.empty()) {
         plan = sim::executedReference(plan, *contacts);
         std::cout << "drawing the executed motion: " << contacts->delays.size() << " delay(s)"
                   << (contacts->slowdown ? " and a slowdown" : "") << " from " << opt->sim << "\n";

@@ -1,10 +1,12 @@
 #include <array>
 #include <charconv>
+#include <cmath>
 #include <iostream>
 
 #include "commands.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/sim/simulator.hpp"
+#include "wfsim/validator.hpp"
 
 namespace wfsim::cli {
 
@@ -32,6 +34,26 @@ T parseNumber(const std::string& text, const std::string& flag, const std::strin
   return v;
 }
 
+// "P:DMIN:DMAX:SEED".
+sim::Stalls parseStalls(const std::string& text) {
+  const std::string flag = "--stalls", form = "P:DMIN:DMAX:SEED";
+  const std::size_t last = text.rfind(':');
+  if (last == std::string::npos || last == 0)
+    throw InputError(flag, "'" + text + "' is not of the form " + form);
+  const auto f = threeFields(text.substr(0, last), flag, form);
+  sim::Stalls st{parseNumber<double>(f[0], flag, "the probability"),
+                 parseNumber<double>(f[1], flag, "the shortest stall"),
+                 parseNumber<double>(f[2], flag, "the longest stall"),
+                 parseNumber<std::uint64_t>(text.substr(last + 1), flag, "the seed")};
+  if (!(st.probability >= 0.0 && st.probability <= 1.0))
+    throw InputError(flag, "the probability " + f[0] + " must lie in [0, 1]");
+  if (!(st.minDuration >= 0.0 && std::isfinite(st.minDuration)))
+    throw InputError(flag, "the shortest stall " + f[1] + " must be a finite number >= 0");
+  if (!(st.maxDuration >= st.minDuration && std::isfinite(st.maxDuration)))
+    throw InputError(flag, "the longest stall " + f[2] + " must be finite and >= DMIN");
+  return st;
+}
+
 int agentIndex(const Scenario& s, const std::string& who) {
   for (std::size_t i = 0; i < s.agents.size(); ++i) {
     if (s.agents[i].name == who) return static_cast<int>(i);
@@ -55,6 +77,9 @@ void addSimulateCommand(CLI::App& app, Registry& registry) {
     bool failOnContact = false;
     std::vector<std::string> delays;
     std::string slowdown;
+    std::string stalls;
+    std::string execution = "timed";
+    std::string executedPlan;
     sim::SimOptions sim;
   };
   auto opt = std::make_shared<Options>();
@@ -76,7 +101,24 @@ void addSimulateCommand(CLI::App& app, Registry& registry) {
       ->take_all();
   sub->add_option("--slowdown", opt->slowdown,
                   "P:FACTOR:SEED, each robot runs FACTOR times slower with probability P");
+  sub->add_option("--execution", opt->execution,
+                  "timed (every robot plays its schedule against the clock) or ordered (robots "
+                  "keep the plan's order of passage and are held instead of colliding)");
+  sub->add_option("--stalls", opt->stalls,
+                  "P:DMIN:DMAX:SEED, before each move every robot stalls with probability P for "
+                  "a time drawn uniformly from [DMIN, DMAX]");
+  sub->add_option("--max-accel", opt->sim.maxAccel,
+                  "Physical mode: each body's acceleration limit (cells/s^2)");
+  sub->add_option("--max-speed", opt->sim.maxSpeed,
+                  "Physical mode: each body's speed limit (cells/s)");
+  sub->add_option("--executed-plan", opt->executedPlan,
+                  "Ordered detect-mode run: write the executed motion as a plan file");
   registry.add(sub, [opt] {
+    if (opt->execution != "timed" && opt->execution != "ordered")
+      throw InputError("--execution", "'" + opt->execution + "' is not timed or ordered");
+    const bool ordered = opt->execution == "ordered";
+    if (!opt->executedPlan.empty() && !(ordered && opt->mode == "detect"))
+      throw InputError("--executed-plan", "needs --execution ordered in detect mode");
     const Scenario s = loadScenario(opt->scenario);
     Plan plan = readPlanFile(opt->plan);
     matchScheduleToScenario(plan, s, opt->plan);
@@ -93,8 +135,28 @@ void addSimulateCommand(CLI::App& app, Registry& registry) {
                                  parseNumber<double>(f[1], "--slowdown", "the factor"),
                                  parseNumber<std::uint64_t>(f[2], "--slowdown", "the seed")};
     }
+    if (!opt->stalls.empty()) o.stalls = parseStalls(opt->stalls);
+    o.execution = ordered ? sim::Execution::kOrdered : sim::Execution::kTimed;
+    if (ordered) {
+      // Ordering keeps the plan's own separation; a colliding plan has none to keep.
+      const ValidationReport report = validatePlan(s, plan);
+      if (!report.valid()) {
+        std::cerr << "wfsim: " << opt->plan << ": ordered execution needs a valid plan, "
+                  << (report.errors.empty() ? describe(report.conflicts.front(), s)
+                                            : report.errors.front())
+                  << "\n";
+        return kExitConflict;
+      }
+    }
     const sim::SimResult r = sim::simulate(s, plan, o);
     if (!opt->output.empty()) sim::writeSimResultFile(opt->output, r, s);
+    if (!opt->executedPlan.empty()) {
+      Plan executed = sim::executedReference(plan, r);
+      executed.stats = Statistics{};
+      for (AgentPlan& a : executed.schedule) a.stats = Statistics{};
+      fillCommonStatistics(executed, s, "ordered-execution", r.allReached, r.wallTime);
+      writePlanFile(opt->executedPlan, executed);
+    }
     std::cout << sim::summaryLine(r) << "\n";
     const bool contact = r.robotContacts + r.wallContacts > 0;
     return opt->failOnContact && contact ? kExitConflict : kExitOk;

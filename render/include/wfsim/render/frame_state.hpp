@@ -18,6 +18,7 @@ struct RobotState {
   bool waiting = false;   // resting before its goal
   bool finished = false;  // at its goal for good
   bool inContact = false;
+  int heldBy = -1;  // the robot it waits for under ordered execution, or -1
 };
 
 struct ContactMarker {

@@ -3,6 +3,7 @@
 // Box2D execution of a plan: one dynamic disc body per robot tracks its trajectory; contacts
 // deeper than the tolerance are recorded.
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -14,6 +15,10 @@
 namespace wfsim::sim {
 
 enum class Mode { kDetect, kPhysical };
+
+// timed: every robot plays its schedule against the clock. ordered: robots keep the plan's order
+// of passage (the dependency graph) and are held instead of colliding.
+enum class Execution { kTimed, kOrdered };
 
 struct Delay {
   int agent = -1;  // scenario index
@@ -27,12 +32,25 @@ struct Slowdown {
   std::uint64_t seed = 1;
 };
 
+// Before each move of its path every robot stalls with this probability for a duration drawn
+// uniformly from [minDuration, maxDuration] (the delay model of MAPF-DP, Ma et al. 2017).
+struct Stalls {
+  double probability = 0.0;
+  double minDuration = 0.0;
+  double maxDuration = 0.0;
+  std::uint64_t seed = 1;
+};
+
 struct SimOptions {
   double hz = 240.0;
   Mode mode = Mode::kDetect;
   double tolerance = 1e-4;
   std::vector<Delay> delays;
   std::optional<Slowdown> slowdown;
+  std::optional<Stalls> stalls;
+  Execution execution = Execution::kTimed;
+  double maxAccel = 0.0;  // physical mode: limits of each robot's body, 0 for none
+  double maxSpeed = 0.0;
   long long maxSteps = 50'000'000;  // a longer run is refused as bad input rather than hang
 };
 
@@ -58,6 +76,22 @@ struct Disagreement {
   double sampledDepth = 0.0;  // Box2D's depth at the end of the step
 };
 
+// A span of time in which `agent` was held by a dependency on `waitsFor` (ordered execution).
+struct HoldRecord {
+  int agent = -1;
+  int waitsFor = -1;
+  double start = 0.0;
+  double end = 0.0;
+};
+
+// Per robot: when the plan and the execution reached the goal, and how long dependencies held it.
+struct AgentOutcome {
+  double plannedArrival = 0.0;
+  double arrival = 0.0;
+  double held = 0.0;
+  bool reached = true;
+};
+
 struct SimResult {
   int robotContacts = 0;
   int wallContacts = 0;
@@ -76,6 +110,24 @@ struct SimResult {
   // The faults the run applied, so that a renderer can draw the motion that was executed.
   std::vector<Delay> delays;
   std::optional<Slowdown> slowdown;
+  std::optional<Stalls> stalls;
+  Execution execution = Execution::kTimed;
+  double maxAccel = 0.0;
+  double maxSpeed = 0.0;
+  // What was executed against what was planned.
+  std::vector<AgentOutcome> agents;  // scenario order
+  double plannedFlowtime = 0.0;
+  double plannedMakespan = 0.0;
+  double executedFlowtime = 0.0;
+  double executedMakespan = 0.0;
+  double heldTime = 0.0;  // summed over robots
+  bool allReached = true;
+  long long dependencies = 0;   // ordered: size of the dependency graph
+  double graphBuildTime = 0.0;  // seconds
+  std::vector<HoldRecord> holds;
+  // Ordered: the motion executed (detect mode) or the reference the bodies tracked (physical
+  // mode), per robot in scenario order; empty for timed runs, whose motion is the faulted plan.
+  std::vector<Trajectory> executed;
 };
 
 inline constexpr std::size_t kMaxListedDisagreements = 100;
@@ -92,10 +144,11 @@ SimResult readSimResultFile(const std::filesystem::path& path, const Scenario& s
 std::string summaryLine(const SimResult& result);
 
 std::string modeName(Mode mode);
+std::string executionName(Execution execution);
 
-// The trajectories the robots of `result`'s run tracked: the plan with the run's faults
-// applied. In detect mode these are the executed positions; in physical mode they are within the
-// run's max_tracking_error of them.
+// The trajectories the robots of `result`'s run tracked: for an ordered run the executed motion it
+// recorded, for a timed one the plan with the run's faults applied. In detect mode these are the
+// executed positions; in physical mode they are within the run's max_tracking_error of them.
 Plan executedReference(const Plan& plan, const SimResult& result);
 
 }  // namespace wfsim::sim

@@ -1,0 +1,117 @@
+#pragma once
+
+// The order in which a plan's robots pass each place, derived from their continuous swept discs:
+// the dependency graph of ordered execution. After the action dependency graph of Hoenig et al.
+// (RA-L 2019), but in continuous space: a dependency pairs one straight segment of a leader's path
+// with one of a follower's whose discs come within reach, and the follower's limit is a critical
+// point computed from the leader's current progress (Pecora et al., ICAPS 2018), so a robot driving
+// behind another keeps driving behind it.
+
+#include <optional>
+#include <vector>
+
+#include "wfsim/plan.hpp"
+#include "wfsim/scenario.hpp"
+
+namespace wfsim {
+
+// Dependencies are derived with this overlap depth in hand: a plan passing at touching distance
+// (which the model allows, and planners keep kPlanningTolerance in hand) lies outside every
+// dependency it gives, and a follower held at a critical point overlaps its leader by less than
+// kContactTolerance.
+inline constexpr double kOrderTolerance = 0.75 * kContactTolerance;
+
+// A robot's path with the plan's waits removed: one straight segment per planned move; progress is
+// the arc length along it.
+class ProgressPath {
+ public:
+  ProgressPath() = default;
+  explicit ProgressPath(const Trajectory& trajectory);
+
+  int segments() const { return static_cast<int>(speed_.size()); }
+  double length() const { return at_.back(); }
+  // Progress at vertex m (m = 0 .. segments()).
+  double start(int m) const { return at_[m]; }
+  const Vec2& vertex(int m) const { return vertices_[m]; }
+  // The planned speed on segment m.
+  double speed(int m) const { return speed_[m]; }
+  // The segment s lies on: at a vertex the one leaving it; the last one at the end.
+  int segmentAt(double s) const;
+  // Exact at the vertices.
+  Vec2 position(double s) const;
+
+ private:
+  std::vector<Vec2> vertices_;
+  std::vector<double> at_{0.0};
+  std::vector<double> speed_;
+};
+
+// The plan's progress over time: knots (t, s) at the trajectory's waypoints, both non-decreasing,
+// linear between them; the knots' progress values are exactly the path's vertex values.
+class PlannedProgress {
+ public:
+  PlannedProgress() = default;
+  PlannedProgress(const Trajectory& trajectory, const ProgressPath& path);
+
+  double at(double t) const;
+  // The first and the last time the plan is at progress s (kInfinity after the goal is reached).
+  double arrive(double s) const;
+  double depart(double s) const;
+  // The first knot time strictly after t, or kInfinity.
+  double nextKnotAfter(double t) const;
+  // The time progress reaches s on the piece that holds t (s between the piece's ends).
+  double timeAt(double s, double t) const;
+  // The same knots with every time multiplied by factor.
+  PlannedProgress scaled(double factor) const;
+  double arrival() const;  // when the plan reaches the end of the path for the last time
+
+ private:
+  std::vector<double> t_;
+  std::vector<double> s_;
+};
+
+struct Dependency {
+  int leader = -1;  // passes first in the plan
+  int follower = -1;
+  int leaderSegment = -1;
+  int followerSegment = -1;
+};
+
+class DependencyGraph {
+ public:
+  // The schedule must be in scenario order. Pairs of segments are found with the spatial index
+  // (MotionIndex over the paths, arc length as time), not by testing every pair.
+  DependencyGraph(const Scenario& scenario, const Plan& plan);
+
+  int robots() const { return static_cast<int>(paths_.size()); }
+  const ProgressPath& path(int robot) const { return paths_[robot]; }
+  const PlannedProgress& planned(int robot) const { return planned_[robot]; }
+  const std::vector<Dependency>& dependencies() const { return deps_; }
+  // Indices into dependencies() of those whose follower is `robot` on its segment m.
+  const std::vector<int>& following(int robot, int m) const { return bySegment_[robot][m]; }
+  // Segment pairs whose order the plan's timing does not decide (both robots at the closest
+  // places at once, overlapping by less than kContactTolerance); ordered by first arrival.
+  int undecided() const { return undecided_; }
+  double buildSeconds() const { return buildSeconds_; }
+
+  // The furthest progress the follower of dependency d may reach while the leader is at
+  // leaderProgress: just before the first place on the follower's segment where its disc would
+  // reach into the leader's remaining positions on the leader's segment. kInfinity when none.
+  double criticalPoint(const Dependency& d, double leaderProgress) const;
+
+ private:
+  std::vector<ProgressPath> paths_;
+  std::vector<PlannedProgress> planned_;
+  std::vector<double> reach_;  // radius per robot
+  std::vector<Dependency> deps_;
+  std::vector<std::vector<std::vector<int>>> bySegment_;
+  int undecided_ = 0;
+  double buildSeconds_ = 0.0;
+};
+
+// The smallest w in [0, length] at which a disc centre at from + dir * w (dir a unit vector) comes
+// closer than reach to the segment [c0, c1]; nullopt when it never does.
+std::optional<double> firstEntry(const Vec2& from, const Vec2& dir, double length, const Vec2& c0,
+                                 const Vec2& c1, double reach);
+
+}  // namespace wfsim

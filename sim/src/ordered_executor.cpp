@@ -1,0 +1,325 @@
+#include "ordered_executor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wfsim::sim {
+
+namespace {
+
+// A robot that neither stalls, nor waits for its schedule, nor moves for this long is stuck.
+constexpr int kMaxEventsPerStep = 100000;
+
+bool sameSlope(double a, double b) {
+  return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(a));
+}
+
+}  // namespace
+
+OrderedExecutor::OrderedExecutor(const DependencyGraph& graph,
+                                 std::vector<RobotDisturbance> disturbances, Limits limits)
+    : graph_(graph), dist_(std::move(disturbances)), limits_(limits) {
+  const int n = graph.robots();
+  dist_.resize(n);
+  robots_.resize(n);
+  knots_.resize(n);
+  openHold_.assign(n, -1);
+  for (int i = 0; i < n; ++i) {
+    RobotDisturbance& d = dist_[i];
+    d.stalls.resize(std::max(graph.path(i).segments(), 0), 0.0);
+    std::stable_sort(d.delays.begin(), d.delays.end(),
+                     [](const Delay& a, const Delay& b) { return a.at < b.at; });
+    own_.push_back(d.factor == 1.0 ? graph.planned(i) : graph.planned(i).scaled(d.factor));
+    knots_[i].push_back({0.0, 0.0});
+  }
+}
+
+bool OrderedExecutor::wantsToLeave(int i, const Robot& r, double t) const {
+  return own_[i].depart(r.s) <= t;
+}
+
+bool OrderedExecutor::advanceExact(int i, Robot& r, double t0, double t1, double limit,
+                                   std::vector<Knot>* out, bool& wanted) const {
+  const ProgressPath& path = graph_.path(i);
+  const PlannedProgress& own = own_[i];
+  const RobotDisturbance& d = dist_[i];
+  const double end = path.length();
+  bool onPlan = d.factor == 1.0 && r.s == own.at(t0);
+  wanted = false;
+  double cur = t0;
+  auto push = [&] {
+    if (out) out->push_back({cur, r.s});
+  };
+  for (int guard = 0; cur < t1 && guard < kMaxEventsPerStep; ++guard) {
+    while (r.nextDelay < d.delays.size() && d.delays[r.nextDelay].at <= cur) {
+      const Delay& delay = d.delays[r.nextDelay++];
+      if (delay.duration > 0.0) {
+        r.pausedUntil = std::max(r.pausedUntil, delay.at) + delay.duration;
+        onPlan = false;
+      }
+    }
+    const double nextDelay = r.nextDelay < d.delays.size() ? d.delays[r.nextDelay].at : kInfinity;
+    if (cur < r.pausedUntil) {  // stalled or delayed
+      onPlan = false;
+      cur = std::min({t1, r.pausedUntil, nextDelay});
+      push();
+      continue;
+    }
+    if (r.s >= end) break;
+    if (!wantsToLeave(i, r, cur)) {  // the schedule waits here
+      cur = std::min({t1, own.depart(r.s), nextDelay});
+      push();
+      continue;
+    }
+    if (r.s >= limit) {
+      wanted = true;
+      onPlan = false;
+      break;
+    }
+    const int m = path.segmentAt(r.s);
+    if (r.s == path.start(m) && m >= r.nextStall) {
+      r.nextStall = m + 1;
+      if (d.stalls[m] > 0.0) {
+        r.pausedUntil = cur + d.stalls[m];
+        onPlan = false;
+        continue;
+      }
+    }
+    const double planned = own.at(cur);
+    if (r.s == planned) {
+      // On its schedule: follow it to its next knot, which is a vertex or the end of a wait.
+      double next = std::min({t1, own.nextKnotAfter(cur), nextDelay});
+      double s = own.at(next);
+      if (s > limit) {
+        next = std::clamp(own.timeAt(limit, cur), cur, next);
+        s = limit;
+        onPlan = false;
+      }
+      cur = next;
+      r.s = s;
+    } else {
+      // Behind its schedule: drive on at the segment's planned speed, no further than the
+      // schedule, the segment's end or the limit.
+      onPlan = false;
+      const double c = path.speed(m) / d.factor;
+      const double target = std::min(path.start(m + 1), limit);
+      const double reach = cur + (target - r.s) / c;
+      const double next = std::min({t1, reach, nextDelay});
+      double s = next >= reach ? target : std::min(target, r.s + c * (next - cur));
+      s = std::max(r.s, std::min(s, own.at(next)));
+      cur = next;
+      r.s = s;
+    }
+    if (r.s >= end && out) r.arrival = cur;
+    push();
+  }
+  // Held or at the goal for the rest of the step.
+  if (cur < t1) {
+    cur = t1;
+    push();
+  }
+  return onPlan;
+}
+
+void OrderedExecutor::advanceProfile(int i, Robot& r, double t0, double t1, double limit,
+                                     bool& wanted) const {
+  const ProgressPath& path = graph_.path(i);
+  const PlannedProgress& own = own_[i];
+  const RobotDisturbance& d = dist_[i];
+  const double end = path.length(), dt = t1 - t0;
+  const double accel = limits_.maxAccel > 0.0 ? limits_.maxAccel : kInfinity;
+  const double vmax = limits_.maxSpeed > 0.0 ? limits_.maxSpeed : kInfinity;
+  wanted = false;
+  while (r.nextDelay < d.delays.size() && d.delays[r.nextDelay].at <= t0) {
+    const Delay& delay = d.delays[r.nextDelay++];
+    if (delay.duration > 0.0) r.pausedUntil = std::max(r.pausedUntil, delay.at) + delay.duration;
+  }
+  if (path.segments() == 0 || (r.s >= end && r.rate == 0.0)) return;
+  const int m = path.segmentAt(r.s);
+  const bool atVertex = r.s == path.start(m);
+  bool paused = t0 < r.pausedUntil;
+  if (!paused && r.rate == 0.0) {
+    if (!wantsToLeave(i, r, t0)) return;
+    if (r.s >= limit) {
+      wanted = true;
+      return;
+    }
+    if (atVertex && m >= r.nextStall) {
+      r.nextStall = m + 1;
+      if (d.stalls[m] > 0.0) {
+        r.pausedUntil = t0 + d.stalls[m];
+        return;
+      }
+    }
+  }
+  // The next place the robot must stand still at: a turn, a stall to come, a wait of its
+  // schedule, its goal, or the dependencies' limit.
+  double stop = end;
+  for (int q = m + 1; q < path.segments(); ++q) {
+    const Vec2 in = path.vertex(q) - path.vertex(q - 1),
+               outDir = path.vertex(q + 1) - path.vertex(q);
+    const bool turn =
+        std::abs(in.x() * outDir.y() - in.y() * outDir.x()) > 1e-9 * in.norm() * outDir.norm() ||
+        in.dot(outDir) <= 0.0;
+    if (turn || (q >= r.nextStall && d.stalls[q] > 0.0) || own.depart(path.start(q)) > t1) {
+      stop = path.start(q);
+      break;
+    }
+  }
+  stop = std::min(stop, limit);
+  double rate;
+  if (paused) {
+    rate = std::max(0.0, r.rate - accel * dt);
+  } else {
+    const double cruise = std::min(vmax, path.speed(m) / d.factor);
+    const double brake = std::sqrt(2.0 * accel * std::max(0.0, stop - r.s));
+    rate = std::min({r.rate + accel * dt, cruise, brake});
+  }
+  double s = r.s + 0.5 * (r.rate + rate) * dt;
+  s = std::min({s, own.at(t1), end});
+  if (!paused) {
+    if (s >= stop) {
+      wanted = stop == limit && limit < end && s > limit;
+      s = stop;
+      rate = 0.0;
+    }
+  }
+  r.s = std::max(r.s, s);
+  r.rate = rate;
+  if (r.s >= end) {
+    r.rate = 0.0;
+    if (r.arrival == 0.0) r.arrival = t1;
+  }
+}
+
+void OrderedExecutor::pushKnot(int i, double t, double s) {
+  std::vector<Knot>& k = knots_[i];
+  if (!k.empty() && k.back().t >= t) {
+    k.back().s = s;
+    return;
+  }
+  if (k.size() >= 2) {
+    const Knot& a = k[k.size() - 2];
+    const Knot& b = k.back();
+    const ProgressPath& p = graph_.path(i);
+    const bool still = a.s == b.s && b.s == s;
+    const bool atVertex = p.segments() > 0 && p.start(p.segmentAt(b.s)) == b.s;
+    if (still || (!atVertex && sameSlope((b.s - a.s) / (b.t - a.t), (s - b.s) / (t - b.t)))) {
+      k.back() = {t, s};
+      return;
+    }
+  }
+  k.push_back({t, s});
+}
+
+void OrderedExecutor::recordHold(int robot, int leader, double from, double to) {
+  robots_[robot].held += to - from;
+  int& open = openHold_[robot];
+  if (open >= 0 && holds_[open].waitsFor == leader && holds_[open].end >= from - 1e-12) {
+    holds_[open].end = to;
+    return;
+  }
+  open = static_cast<int>(holds_.size());
+  holds_.push_back({robot, leader, from, to});
+}
+
+void OrderedExecutor::step(double t0, double t1, const std::vector<double>& slack) {
+  const int n = graph_.robots();
+  const bool profile = limits_.active();
+  freeEnd_.assign(n, 0.0);
+  bound_.assign(n, kInfinity);
+  boundBy_.assign(n, -1);
+  lagging_.assign(n, 0);
+  auto slackOf = [&](int i) { return slack.empty() ? 0.0 : slack[i]; };
+  for (int i = 0; i < n; ++i) {
+    Robot copy = robots_[i];
+    bool wanted = false;
+    if (profile) {
+      advanceProfile(i, copy, t0, t1, kInfinity, wanted);
+      lagging_[i] = 1;
+    } else {
+      lagging_[i] = !advanceExact(i, copy, t0, t1, kInfinity, nullptr, wanted);
+    }
+    freeEnd_[i] = copy.s;
+  }
+  // Only leaders behind their schedule bound their followers; a robot they bind falls behind
+  // in turn, so repeat until nothing changes.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int j = 0; j < n; ++j) {
+      const double s = robots_[j].s;
+      if (!(freeEnd_[j] > s)) continue;
+      const ProgressPath& p = graph_.path(j);
+      double bound = kInfinity;
+      int by = -1;
+      for (int m = p.segmentAt(s), last = p.segmentAt(freeEnd_[j]); m <= last; ++m) {
+        for (int idx : graph_.following(j, m)) {
+          const Dependency& d = graph_.dependencies()[idx];
+          if (!lagging_[d.leader]) continue;
+          const double c =
+              graph_.criticalPoint(d, robots_[d.leader].s - slackOf(d.leader)) - slackOf(j);
+          if (c < bound) {
+            bound = c;
+            by = d.leader;
+          }
+        }
+      }
+      bound_[j] = std::max(bound, s);
+      boundBy_[j] = by;
+      if (bound_[j] < freeEnd_[j] && !lagging_[j]) {
+        lagging_[j] = 1;
+        changed = true;
+      }
+    }
+  }
+  bool moved = false, waiting = false;
+  for (int i = 0; i < n; ++i) {
+    Robot& r = robots_[i];
+    const double before = r.s;
+    const double limit = bound_[i] < freeEnd_[i] ? bound_[i] : kInfinity;
+    bool wanted = false;
+    if (profile) {
+      advanceProfile(i, r, t0, t1, limit, wanted);
+      pushKnot(i, t1, r.s);
+      if (r.s < freeEnd_[i] - 1e-12) wanted = true;
+      if (wanted) recordHold(i, boundBy_[i], t0, t1);
+    } else {
+      std::vector<Knot> step;
+      advanceExact(i, r, t0, t1, limit, &step, wanted);
+      for (const Knot& k : step) pushKnot(i, k.t, k.s);
+      if (wanted) {
+        // Held from the moment it reached the limit.
+        double from = t0;
+        for (auto it = step.rbegin(); it != step.rend() && it->s == r.s; ++it) from = it->t;
+        if (step.empty() || step.back().s != r.s) from = t0;
+        recordHold(i, boundBy_[i], std::min(from, t1), t1);
+      }
+    }
+    if (!wanted) openHold_[i] = -1;
+    if (r.s != before) moved = true;
+    if (t1 < r.pausedUntil || (r.s < graph_.path(i).length() && !wantsToLeave(i, r, t1)))
+      waiting = true;
+  }
+  stuckFor_ = (moved || waiting || done()) ? 0.0 : stuckFor_ + (t1 - t0);
+}
+
+bool OrderedExecutor::done() const {
+  for (int i = 0; i < graph_.robots(); ++i) {
+    if (!reached(i) || robots_[i].rate != 0.0) return false;
+  }
+  return true;
+}
+
+bool OrderedExecutor::reached(int robot) const {
+  return robots_[robot].s >= graph_.path(robot).length();
+}
+
+std::vector<Trajectory> OrderedExecutor::executed() const {
+  std::vector<Trajectory> out(graph_.robots());
+  for (int i = 0; i < graph_.robots(); ++i) {
+    for (const Knot& k : knots_[i]) out[i].points.push_back({k.t, graph_.path(i).position(k.s)});
+  }
+  return out;
+}
+
+}  // namespace wfsim::sim

@@ -1,0 +1,95 @@
+#pragma once
+
+// Ordered execution of a plan: every robot advances along its own path (waits removed), never
+// ahead of its own schedule, and is held at the critical point of every dependency whose leader
+// is behind the plan. Disturbances (stalls, delays, slowdowns) are applied online, step by step.
+//
+// Exactness: a leader that is exactly on its schedule over a step needs no check, since a
+// follower is never ahead of its own schedule and the plan (validated) keeps the two apart; a
+// leader behind the plan bounds its followers by the critical point of its progress at the
+// start of the step, which only grows during the step. So an undisturbed run reproduces the plan,
+// and a disturbed one never brings two discs closer than the dependencies' tolerance.
+
+#include <vector>
+
+#include "wfsim/dependency_graph.hpp"
+#include "wfsim/sim/simulator.hpp"
+
+namespace wfsim::sim {
+
+struct RobotDisturbance {
+  std::vector<double> stalls;  // per segment: the stall before that move, 0 for none
+  std::vector<Delay> delays;   // sorted by time
+  double factor = 1.0;         // slowdown
+};
+
+// Physical limits of the reference profile; 0 means none.
+struct Limits {
+  double maxAccel = 0.0;
+  double maxSpeed = 0.0;
+  bool active() const { return maxAccel > 0.0 || maxSpeed > 0.0; }
+};
+
+class OrderedExecutor {
+ public:
+  OrderedExecutor(const DependencyGraph& graph, std::vector<RobotDisturbance> disturbances,
+                  Limits limits);
+
+  // Advances every robot from t0 to t1. slack[i] (physical mode: how far robot i's body is from
+  // its reference) widens the holds; empty for none.
+  void step(double t0, double t1, const std::vector<double>& slack);
+  Vec2 position(int robot) const { return graph_.path(robot).position(robots_[robot].s); }
+  // Every robot at its goal and at rest.
+  bool done() const;
+  // No robot has moved for `quiet` seconds while none was stalled or waiting for its schedule.
+  bool stuck() const { return stuckFor_ > kStuckSeconds; }
+
+  std::vector<Trajectory> executed() const;
+  const std::vector<HoldRecord>& holds() const { return holds_; }
+  double heldTime(int robot) const { return robots_[robot].held; }
+  double arrival(int robot) const { return robots_[robot].arrival; }
+  bool reached(int robot) const;
+
+ private:
+  static constexpr double kStuckSeconds = 30.0;
+  struct Knot {
+    double t;
+    double s;
+  };
+  struct Robot {
+    double s = 0.0;
+    double rate = 0.0;  // physical profile: progress speed
+    double pausedUntil = -kInfinity;
+    int nextStall = 0;  // the first segment whose stall is still to come
+    std::size_t nextDelay = 0;
+    double held = 0.0;
+    double arrival = 0.0;
+  };
+
+  // Exact motion over [t0, t1] of robot i from state r, never beyond limit; appends knots to out
+  // when given. Returns whether the robot followed its own schedule exactly the whole step, and
+  // sets wanted to whether the limit stopped it.
+  bool advanceExact(int i, Robot& r, double t0, double t1, double limit, std::vector<Knot>* out,
+                    bool& wanted) const;
+  // Physical mode: a profile with bounded acceleration and speed, braking for the next stop.
+  void advanceProfile(int i, Robot& r, double t0, double t1, double limit, bool& wanted) const;
+  bool wantsToLeave(int i, const Robot& r, double t) const;
+  void pushKnot(int i, double t, double s);
+  void recordHold(int robot, int leader, double from, double to);
+
+  const DependencyGraph& graph_;
+  std::vector<RobotDisturbance> dist_;
+  std::vector<PlannedProgress> own_;  // each robot's own schedule (slowed down when drawn)
+  Limits limits_;
+  std::vector<Robot> robots_;
+  std::vector<std::vector<Knot>> knots_;
+  std::vector<HoldRecord> holds_;
+  std::vector<int> openHold_;  // per robot: index into holds_ of a hold ending now, or -1
+  double stuckFor_ = 0.0;
+  // Scratch per step.
+  std::vector<double> freeEnd_, bound_;
+  std::vector<int> boundBy_;
+  std::vector<char> lagging_;
+};
+
+}  // namespace wfsim::sim
