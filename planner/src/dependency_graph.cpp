@@ -19,11 +19,19 @@ ProgressPath::ProgressPath(const Trajectory& trajectory) {
     if (pts[i].p == vertices_.back()) continue;  // a wait
     const double len = (pts[i].p - vertices_.back()).norm();
     const double span = pts[i].t - pts[i - 1].t;
+    const Vec2 dir = (pts[i].p - vertices_.back()) / len;
+    if (!speed_.empty()) {
+      const Vec2 prev = (vertices_.back() - vertices_[vertices_.size() - 2]).normalized();
+      if (!(prev.isApprox(dir, 1e-12) && prev.dot(dir) > 0.0))
+        firstOfStretch_.push_back(static_cast<int>(speed_.size()));
+    }
+    stretchOfSegment_.push_back(static_cast<int>(firstOfStretch_.size()) - 1);
     vertices_.push_back(pts[i].p);
     at_.push_back(at_.back() + len);
     // A jump (no time) is refused by the validator before anything is executed.
     speed_.push_back(span > 0.0 ? len / span : kInfinity);
   }
+  if (!speed_.empty()) firstOfStretch_.push_back(static_cast<int>(speed_.size()));
 }
 
 int ProgressPath::segmentAt(double s) const {
@@ -176,56 +184,87 @@ DependencyGraph::DependencyGraph(const Scenario& scenario, const Plan& plan) {
   paths_.reserve(n);
   planned_.reserve(n);
   MotionIndex index(scenario.map.width(), scenario.map.height());
+  std::vector<int> firstEntry(n);
+  stretchBase_.resize(n + 1, 0);
   for (int i = 0; i < n; ++i) {
     const Trajectory& tr = plan.schedule[i].trajectory;
     paths_.emplace_back(tr);
     planned_.emplace_back(tr, paths_.back());
     reach_.push_back(i < static_cast<int>(scenario.agents.size()) ? scenario.agents[i].radius
                                                                   : kDefaultRadius);
-    // The path with arc length as time: each segment is one indexed piece, found by place only.
-    Trajectory byLength;
+    // The stretches with arc length as time: each one indexed piece, found by place only.
     const ProgressPath& p = paths_.back();
-    for (int m = 0; m <= p.segments(); ++m) byLength.points.push_back({p.start(m), p.vertex(m)});
+    Trajectory byLength;
+    for (int k = 0; k <= p.stretches(); ++k) {
+      const int v = p.stretchVertex(k);
+      byLength.points.push_back({p.start(v), p.vertex(v)});
+    }
+    firstEntry[i] = static_cast<int>(index.entries().size());
     index.add(i, byLength, reach_.back());
+    stretchBase_[i + 1] = stretchBase_[i] + std::max(p.stretches(), 0);
   }
-  bySegment_.resize(n);
-  for (int i = 0; i < n; ++i) bySegment_[i].resize(std::max(paths_[i].segments(), 0));
+  const MotionIndex::Entry* entries = index.entries().data();
+  // When each stretch is first entered and last left in the plan: two stretches whose times do
+  // not overlap are ordered without looking closer.
+  std::vector<double> enter(stretchBase_[n]), leave(stretchBase_[n]);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < paths_[i].stretches(); ++k) {
+      enter[stretchBase_[i] + k] = planned_[i].arrive(paths_[i].start(paths_[i].stretchVertex(k)));
+      leave[stretchBase_[i] + k] =
+          planned_[i].depart(paths_[i].start(paths_[i].stretchVertex(k + 1)));
+    }
+  }
+  deps_.reserve(64 * static_cast<std::size_t>(n));
 
   for (int i = 0; i < n; ++i) {
     const ProgressPath& pi = paths_[i];
-    for (int m = 0; m < pi.segments(); ++m) {
-      const Vec2 a0 = pi.vertex(m), a1 = pi.vertex(m + 1);
-      const double lenA = pi.start(m + 1) - pi.start(m);
-      index.forEachAlong(
-          a0, a1, reach_[i], lenA, -kInfinity, kInfinity, [&](const MotionIndex::Entry& e) {
-            const int j = e.agent;
-            if (j <= i || !std::isfinite(e.motion.t1))
-              return;  // each pair once; rests are vertices
-            const ProgressPath& pj = paths_[j];
-            const int k = pj.segmentAt(e.motion.t0);
-            const Vec2 b0 = pj.vertex(k), b1 = pj.vertex(k + 1);
-            const double reach = reach_[i] + reach_[j] - kOrderTolerance;
-            const auto [sa, sb] = closestParameters(a0, a1 - a0, b0, b1 - b0);
-            const Vec2 pa = a0 + (a1 - a0) * sa, pb = b0 + (b1 - b0) * sb;
-            if (!((pa - pb).norm() < reach)) return;
-            const double u = pi.start(m) + sa * lenA;
-            const double v = pj.start(k) + sb * (pj.start(k + 1) - pj.start(k));
-            const PlannedProgress& ti = planned_[i];
-            const PlannedProgress& tj = planned_[j];
-            bool iFirst;
-            if (ti.depart(u) <= tj.arrive(v)) {
-              iFirst = true;
-            } else if (tj.depart(v) <= ti.arrive(u)) {
-              iFirst = false;
-            } else {
-              ++undecided_;
-              iFirst = ti.arrive(u) <= tj.arrive(v);
-            }
-            const Dependency d = iFirst ? Dependency{i, j, m, k} : Dependency{j, i, k, m};
-            bySegment_[d.follower][d.followerSegment].push_back(static_cast<int>(deps_.size()));
-            deps_.push_back(d);
-          });
+    for (int m = 0; m < pi.stretches(); ++m) {
+      const int va = pi.stretchVertex(m), vb = pi.stretchVertex(m + 1);
+      const Vec2 a0 = pi.vertex(va), a1 = pi.vertex(vb);
+      const double lenA = pi.start(vb) - pi.start(va);
+      index.forEachAlong(a0, a1, reach_[i], lenA, -kInfinity, kInfinity,
+                         [&](const MotionIndex::Entry& e) {
+        const int j = e.agent;
+        if (j <= i || !std::isfinite(e.motion.t1)) return;  // each pair once; rests are vertices
+        const ProgressPath& pj = paths_[j];
+        const int k = static_cast<int>(&e - entries) - firstEntry[j];
+        const int wa = pj.stretchVertex(k), wb = pj.stretchVertex(k + 1);
+        const Vec2 b0 = pj.vertex(wa), b1 = pj.vertex(wb);
+        const double reach = reach_[i] + reach_[j] - kOrderTolerance;
+        const auto [sa, sb] = closestParameters(a0, a1 - a0, b0, b1 - b0);
+        const Vec2 pa = a0 + (a1 - a0) * sa, pb = b0 + (b1 - b0) * sb;
+        if (!((pa - pb).squaredNorm() < reach * reach)) return;
+        const int gi = stretchBase_[i] + m, gj = stretchBase_[j] + k;
+        const double u = pi.start(va) + sa * lenA;
+        const double v = pj.start(wa) + sb * (pj.start(wb) - pj.start(wa));
+        const PlannedProgress& ti = planned_[i];
+        const PlannedProgress& tj = planned_[j];
+        bool iFirst;
+        if (leave[gi] <= enter[gj]) {
+          iFirst = true;
+        } else if (leave[gj] <= enter[gi]) {
+          iFirst = false;
+        } else if (ti.depart(u) <= tj.arrive(v)) {
+          iFirst = true;
+        } else if (tj.depart(v) <= ti.arrive(u)) {
+          iFirst = false;
+        } else {
+          ++undecided_;
+          iFirst = ti.arrive(u) <= tj.arrive(v);
+        }
+        deps_.push_back(iFirst ? Dependency{i, j, m, k} : Dependency{j, i, k, m});
+      });
     }
+  }
+  // Counting sort by follower stretch.
+  offsets_.assign(stretchBase_[n] + 1, 0);
+  for (const Dependency& d : deps_) ++offsets_[stretchBase_[d.follower] + d.followerStretch + 1];
+  for (std::size_t g = 1; g < offsets_.size(); ++g) offsets_[g] += offsets_[g - 1];
+  byStretch_.resize(deps_.size());
+  std::vector<int> fill(offsets_.begin(), offsets_.end() - 1);
+  for (std::size_t idx = 0; idx < deps_.size(); ++idx) {
+    const Dependency& d = deps_[idx];
+    byStretch_[fill[stretchBase_[d.follower] + d.followerStretch]++] = static_cast<int>(idx);
   }
   buildSeconds_ =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();
@@ -234,17 +273,18 @@ DependencyGraph::DependencyGraph(const Scenario& scenario, const Plan& plan) {
 double DependencyGraph::criticalPoint(const Dependency& d, double leaderProgress) const {
   const ProgressPath& lp = paths_[d.leader];
   const ProgressPath& fp = paths_[d.follower];
-  const int m = d.leaderSegment, k = d.followerSegment;
-  if (leaderProgress > lp.start(m + 1)) return kInfinity;
-  const Vec2 c0 = lp.position(std::max(leaderProgress, lp.start(m)));
-  const Vec2 c1 = lp.vertex(m + 1);
-  const double lenB = fp.start(k + 1) - fp.start(k);
-  const Vec2 dir = (fp.vertex(k + 1) - fp.vertex(k)) / lenB;
+  const int la = lp.stretchVertex(d.leaderStretch), lb = lp.stretchVertex(d.leaderStretch + 1);
+  const int fa = fp.stretchVertex(d.followerStretch), fb = fp.stretchVertex(d.followerStretch + 1);
+  if (leaderProgress > lp.start(lb)) return kInfinity;
+  const Vec2 c0 = lp.position(std::max(leaderProgress, lp.start(la)));
+  const Vec2 c1 = lp.vertex(lb);
+  const double lenB = fp.start(fb) - fp.start(fa);
+  const Vec2 dir = (fp.vertex(fb) - fp.vertex(fa)) / lenB;
   const double reach = reach_[d.leader] + reach_[d.follower] - kOrderTolerance;
-  const std::optional<double> w = firstEntry(fp.vertex(k), dir, lenB, c0, c1, reach);
+  const std::optional<double> w = firstEntry(fp.vertex(fa), dir, lenB, c0, c1, reach);
   if (!w) return kInfinity;
   // A hair before the boundary, so that rounding never lands the disc inside.
-  return fp.start(k) + std::max(0.0, *w - 1e-9);
+  return fp.start(fa) + std::max(0.0, *w - 1e-9);
 }
 
 }  // namespace wfsim

@@ -212,8 +212,8 @@ void OrderedExecutor::pushKnot(int i, double t, double s) {
   k.push_back({t, s});
 }
 
-void OrderedExecutor::recordHold(int robot, int leader, double from, double to) {
-  robots_[robot].held += to - from;
+void OrderedExecutor::recordHold(int robot, int leader, double from, double to, double lost) {
+  robots_[robot].held += lost;
   int& open = openHold_[robot];
   if (open >= 0 && holds_[open].waitsFor == leader && holds_[open].end >= from - 1e-12) {
     holds_[open].end = to;
@@ -226,21 +226,25 @@ void OrderedExecutor::recordHold(int robot, int leader, double from, double to) 
 void OrderedExecutor::step(double t0, double t1, const std::vector<double>& slack) {
   const int n = graph_.robots();
   const bool profile = limits_.active();
-  freeEnd_.assign(n, 0.0);
+  freeEnd_.resize(n);
   bound_.assign(n, kInfinity);
   boundBy_.assign(n, -1);
   lagging_.assign(n, 0);
+  free_.resize(n);
+  freeKnots_.resize(n);
   auto slackOf = [&](int i) { return slack.empty() ? 0.0 : slack[i]; };
+  // Each robot's motion as if nothing held it; kept, since most robots are not held.
   for (int i = 0; i < n; ++i) {
-    Robot copy = robots_[i];
+    free_[i] = robots_[i];
+    freeKnots_[i].clear();
     bool wanted = false;
     if (profile) {
-      advanceProfile(i, copy, t0, t1, kInfinity, wanted);
+      advanceProfile(i, free_[i], t0, t1, kInfinity, wanted);
       lagging_[i] = 1;
     } else {
-      lagging_[i] = !advanceExact(i, copy, t0, t1, kInfinity, nullptr, wanted);
+      lagging_[i] = !advanceExact(i, free_[i], t0, t1, kInfinity, &freeKnots_[i], wanted);
     }
-    freeEnd_[i] = copy.s;
+    freeEnd_[i] = free_[i].s;
   }
   // Only leaders behind their schedule bound their followers; a robot they bind falls behind
   // in turn, so repeat until nothing changes.
@@ -252,8 +256,9 @@ void OrderedExecutor::step(double t0, double t1, const std::vector<double>& slac
       const ProgressPath& p = graph_.path(j);
       double bound = kInfinity;
       int by = -1;
-      for (int m = p.segmentAt(s), last = p.segmentAt(freeEnd_[j]); m <= last; ++m) {
-        for (int idx : graph_.following(j, m)) {
+      const int last = p.stretchOf(p.segmentAt(freeEnd_[j]));
+      for (int k = p.stretchOf(p.segmentAt(s)); k <= last; ++k) {
+        for (int idx : graph_.following(j, k)) {
           const Dependency& d = graph_.dependencies()[idx];
           if (!lagging_[d.leader]) continue;
           const double c =
@@ -276,26 +281,35 @@ void OrderedExecutor::step(double t0, double t1, const std::vector<double>& slac
   for (int i = 0; i < n; ++i) {
     Robot& r = robots_[i];
     const double before = r.s;
-    const double limit = bound_[i] < freeEnd_[i] ? bound_[i] : kInfinity;
-    bool wanted = false;
-    if (profile) {
-      advanceProfile(i, r, t0, t1, limit, wanted);
+    const bool bound = bound_[i] < freeEnd_[i];
+    if (!bound) {
+      r = free_[i];
+      for (const Knot& k : freeKnots_[i]) pushKnot(i, k.t, k.s);
+      openHold_[i] = -1;
+    } else if (profile) {
+      bool wanted = false;
+      advanceProfile(i, r, t0, t1, bound_[i], wanted);
       pushKnot(i, t1, r.s);
-      if (r.s < freeEnd_[i] - 1e-12) wanted = true;
-      if (wanted) recordHold(i, boundBy_[i], t0, t1);
+      recordHold(i, boundBy_[i], t0, t1,
+                 (t1 - t0) * (1.0 - (r.s - before) / (freeEnd_[i] - before)));
+    } else if (freeKnots_[i].size() == 1) {
+      // One straight piece: drive to the limit over the whole step rather than rush and wait, so
+      // that a robot following a delayed leader moves smoothly behind it.
+      r = free_[i];
+      r.s = bound_[i];
+      pushKnot(i, t1, r.s);
+      recordHold(i, boundBy_[i], t0, t1,
+                 (t1 - t0) * (1.0 - (r.s - before) / (freeEnd_[i] - before)));
     } else {
       std::vector<Knot> step;
-      advanceExact(i, r, t0, t1, limit, &step, wanted);
+      bool wanted = false;
+      advanceExact(i, r, t0, t1, bound_[i], &step, wanted);
       for (const Knot& k : step) pushKnot(i, k.t, k.s);
-      if (wanted) {
-        // Held from the moment it reached the limit.
-        double from = t0;
-        for (auto it = step.rbegin(); it != step.rend() && it->s == r.s; ++it) from = it->t;
-        if (step.empty() || step.back().s != r.s) from = t0;
-        recordHold(i, boundBy_[i], std::min(from, t1), t1);
-      }
+      // Held from the moment it reached the limit.
+      double from = t1;
+      for (auto it = step.rbegin(); it != step.rend() && it->s == r.s; ++it) from = it->t;
+      recordHold(i, boundBy_[i], from, t1, t1 - from);
     }
-    if (!wanted) openHold_[i] = -1;
     if (r.s != before) moved = true;
     if (t1 < r.pausedUntil || (r.s < graph_.path(i).length() && !wantsToLeave(i, r, t1)))
       waiting = true;

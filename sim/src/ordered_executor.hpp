@@ -75,7 +75,8 @@ class OrderedExecutor {
   void advanceProfile(int i, Robot& r, double t0, double t1, double limit, bool& wanted) const;
   bool wantsToLeave(int i, const Robot& r, double t) const;
   void pushKnot(int i, double t, double s);
-  void recordHold(int robot, int leader, double from, double to);
+  // Robot was held by leader over [from, to] and lost `lost` seconds of driving by it.
+  void recordHold(int robot, int leader, double from, double to, double lost);
 
   const DependencyGraph& graph_;
   std::vector<RobotDisturbance> dist_;
@@ -88,6 +89,8 @@ class OrderedExecutor {
   double stuckFor_ = 0.0;
   // Scratch per step.
   std::vector<double> freeEnd_, bound_;
+  std::vector<Robot> free_;  // the state each robot reaches unheld
+  std::vector<std::vector<Knot>> freeKnots_;
   std::vector<int> boundBy_;
   std::vector<char> lagging_;
 };

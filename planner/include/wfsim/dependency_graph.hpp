@@ -8,6 +8,7 @@
 // behind another keeps driving behind it.
 
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "wfsim/plan.hpp"
@@ -22,7 +23,8 @@ namespace wfsim {
 inline constexpr double kOrderTolerance = 0.75 * kContactTolerance;
 
 // A robot's path with the plan's waits removed: one straight segment per planned move; progress is
-// the arc length along it.
+// the arc length along it. Consecutive segments in one direction form a stretch, the unit of the
+// dependency graph (a cardinal plan's unit moves along an aisle are one stretch).
 class ProgressPath {
  public:
   ProgressPath() = default;
@@ -40,10 +42,17 @@ class ProgressPath {
   // Exact at the vertices.
   Vec2 position(double s) const;
 
+  int stretches() const { return static_cast<int>(firstOfStretch_.size()) - 1; }
+  int stretchOf(int segment) const { return stretchOfSegment_[segment]; }
+  // The vertex at which stretch k begins (k = 0 .. stretches(), the last one the goal).
+  int stretchVertex(int k) const { return firstOfStretch_[k]; }
+
  private:
   std::vector<Vec2> vertices_;
   std::vector<double> at_{0.0};
   std::vector<double> speed_;
+  std::vector<int> firstOfStretch_{0};
+  std::vector<int> stretchOfSegment_;
 };
 
 // The plan's progress over time: knots (t, s) at the trajectory's waypoints, both non-decreasing,
@@ -73,8 +82,8 @@ class PlannedProgress {
 struct Dependency {
   int leader = -1;  // passes first in the plan
   int follower = -1;
-  int leaderSegment = -1;
-  int followerSegment = -1;
+  int leaderStretch = -1;
+  int followerStretch = -1;
 };
 
 class DependencyGraph {
@@ -87,8 +96,11 @@ class DependencyGraph {
   const ProgressPath& path(int robot) const { return paths_[robot]; }
   const PlannedProgress& planned(int robot) const { return planned_[robot]; }
   const std::vector<Dependency>& dependencies() const { return deps_; }
-  // Indices into dependencies() of those whose follower is `robot` on its segment m.
-  const std::vector<int>& following(int robot, int m) const { return bySegment_[robot][m]; }
+  // Indices into dependencies() of those whose follower is `robot` on its stretch k.
+  std::span<const int> following(int robot, int k) const {
+    const int g = stretchBase_[robot] + k;
+    return {byStretch_.data() + offsets_[g], byStretch_.data() + offsets_[g + 1]};
+  }
   // Segment pairs whose order the plan's timing does not decide (both robots at the closest
   // places at once, overlapping by less than kContactTolerance); ordered by first arrival.
   int undecided() const { return undecided_; }
@@ -104,7 +116,11 @@ class DependencyGraph {
   std::vector<PlannedProgress> planned_;
   std::vector<double> reach_;  // radius per robot
   std::vector<Dependency> deps_;
-  std::vector<std::vector<std::vector<int>>> bySegment_;
+  // Dependencies by follower stretch: those of global stretch g are byStretch_[offsets_[g] ..
+  // offsets_[g + 1]), robot i's stretches starting at g = stretchBase_[i].
+  std::vector<int> stretchBase_;
+  std::vector<int> offsets_;
+  std::vector<int> byStretch_;
   int undecided_ = 0;
   double buildSeconds_ = 0.0;
 };
