@@ -222,38 +222,39 @@ DependencyGraph::DependencyGraph(const Scenario& scenario, const Plan& plan) {
       const int va = pi.stretchVertex(m), vb = pi.stretchVertex(m + 1);
       const Vec2 a0 = pi.vertex(va), a1 = pi.vertex(vb);
       const double lenA = pi.start(vb) - pi.start(va);
-      index.forEachAlong(a0, a1, reach_[i], lenA, -kInfinity, kInfinity,
-                         [&](const MotionIndex::Entry& e) {
-        const int j = e.agent;
-        if (j <= i || !std::isfinite(e.motion.t1)) return;  // each pair once; rests are vertices
-        const ProgressPath& pj = paths_[j];
-        const int k = static_cast<int>(&e - entries) - firstEntry[j];
-        const int wa = pj.stretchVertex(k), wb = pj.stretchVertex(k + 1);
-        const Vec2 b0 = pj.vertex(wa), b1 = pj.vertex(wb);
-        const double reach = reach_[i] + reach_[j] - kOrderTolerance;
-        const auto [sa, sb] = closestParameters(a0, a1 - a0, b0, b1 - b0);
-        const Vec2 pa = a0 + (a1 - a0) * sa, pb = b0 + (b1 - b0) * sb;
-        if (!((pa - pb).squaredNorm() < reach * reach)) return;
-        const int gi = stretchBase_[i] + m, gj = stretchBase_[j] + k;
-        const double u = pi.start(va) + sa * lenA;
-        const double v = pj.start(wa) + sb * (pj.start(wb) - pj.start(wa));
-        const PlannedProgress& ti = planned_[i];
-        const PlannedProgress& tj = planned_[j];
-        bool iFirst;
-        if (leave[gi] <= enter[gj]) {
-          iFirst = true;
-        } else if (leave[gj] <= enter[gi]) {
-          iFirst = false;
-        } else if (ti.depart(u) <= tj.arrive(v)) {
-          iFirst = true;
-        } else if (tj.depart(v) <= ti.arrive(u)) {
-          iFirst = false;
-        } else {
-          ++undecided_;
-          iFirst = ti.arrive(u) <= tj.arrive(v);
-        }
-        deps_.push_back(iFirst ? Dependency{i, j, m, k} : Dependency{j, i, k, m});
-      });
+      index.forEachAlong(
+          a0, a1, reach_[i], lenA, -kInfinity, kInfinity, [&](const MotionIndex::Entry& e) {
+            const int j = e.agent;
+            if (j <= i || !std::isfinite(e.motion.t1))
+              return;  // each pair once; rests are vertices
+            const ProgressPath& pj = paths_[j];
+            const int k = static_cast<int>(&e - entries) - firstEntry[j];
+            const int wa = pj.stretchVertex(k), wb = pj.stretchVertex(k + 1);
+            const Vec2 b0 = pj.vertex(wa), b1 = pj.vertex(wb);
+            const double reach = reach_[i] + reach_[j] - kOrderTolerance;
+            const auto [sa, sb] = closestParameters(a0, a1 - a0, b0, b1 - b0);
+            const Vec2 pa = a0 + (a1 - a0) * sa, pb = b0 + (b1 - b0) * sb;
+            if (!((pa - pb).squaredNorm() < reach * reach)) return;
+            const int gi = stretchBase_[i] + m, gj = stretchBase_[j] + k;
+            const double u = pi.start(va) + sa * lenA;
+            const double v = pj.start(wa) + sb * (pj.start(wb) - pj.start(wa));
+            const PlannedProgress& ti = planned_[i];
+            const PlannedProgress& tj = planned_[j];
+            bool iFirst;
+            if (leave[gi] <= enter[gj]) {
+              iFirst = true;
+            } else if (leave[gj] <= enter[gi]) {
+              iFirst = false;
+            } else if (ti.depart(u) <= tj.arrive(v)) {
+              iFirst = true;
+            } else if (tj.depart(v) <= ti.arrive(u)) {
+              iFirst = false;
+            } else {
+              ++undecided_;
+              iFirst = ti.arrive(u) <= tj.arrive(v);
+            }
+            deps_.push_back(iFirst ? Dependency{i, j, m, k} : Dependency{j, i, k, m});
+          });
     }
   }
   // Counting sort by follower stretch.
@@ -270,7 +271,8 @@ DependencyGraph::DependencyGraph(const Scenario& scenario, const Plan& plan) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();
 }
 
-double DependencyGraph::criticalPoint(const Dependency& d, double leaderProgress) const {
+double DependencyGraph::criticalPoint(const Dependency& d, double leaderProgress,
+                                      double margin) const {
   const ProgressPath& lp = paths_[d.leader];
   const ProgressPath& fp = paths_[d.follower];
   const int la = lp.stretchVertex(d.leaderStretch), lb = lp.stretchVertex(d.leaderStretch + 1);
@@ -280,7 +282,7 @@ double DependencyGraph::criticalPoint(const Dependency& d, double leaderProgress
   const Vec2 c1 = lp.vertex(lb);
   const double lenB = fp.start(fb) - fp.start(fa);
   const Vec2 dir = (fp.vertex(fb) - fp.vertex(fa)) / lenB;
-  const double reach = reach_[d.leader] + reach_[d.follower] - kOrderTolerance;
+  const double reach = reach_[d.leader] + reach_[d.follower] - kOrderTolerance + margin;
   const std::optional<double> w = firstEntry(fp.vertex(fa), dir, lenB, c0, c1, reach);
   if (!w) return kInfinity;
   // A hair before the boundary, so that rounding never lands the disc inside.

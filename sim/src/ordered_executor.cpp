@@ -9,6 +9,10 @@ namespace {
 
 // A robot that neither stalls, nor waits for its schedule, nor moves for this long is stuck.
 constexpr int kMaxEventsPerStep = 100000;
+// Physical mode: the share of the body's acceleration and speed limits the reference uses.
+constexpr double kProfileShare = 0.75;
+// A body this close to its resting reference has caught up with it.
+constexpr double kCaughtUp = 1e-3;
 
 bool sameSlope(double a, double b) {
   return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(a));
@@ -122,13 +126,15 @@ bool OrderedExecutor::advanceExact(int i, Robot& r, double t0, double t1, double
 }
 
 void OrderedExecutor::advanceProfile(int i, Robot& r, double t0, double t1, double limit,
-                                     bool& wanted) const {
+                                     double slack, bool& wanted) const {
   const ProgressPath& path = graph_.path(i);
   const PlannedProgress& own = own_[i];
   const RobotDisturbance& d = dist_[i];
   const double end = path.length(), dt = t1 - t0;
-  const double accel = limits_.maxAccel > 0.0 ? limits_.maxAccel : kInfinity;
-  const double vmax = limits_.maxSpeed > 0.0 ? limits_.maxSpeed : kInfinity;
+  // The reference keeps a margin of the body's limits, so that the body can also correct its
+  // error while it follows.
+  const double accel = limits_.maxAccel > 0.0 ? kProfileShare * limits_.maxAccel : kInfinity;
+  const double vmax = limits_.maxSpeed > 0.0 ? kProfileShare * limits_.maxSpeed : kInfinity;
   wanted = false;
   while (r.nextDelay < d.delays.size() && d.delays[r.nextDelay].at <= t0) {
     const Delay& delay = d.delays[r.nextDelay++];
@@ -139,7 +145,8 @@ void OrderedExecutor::advanceProfile(int i, Robot& r, double t0, double t1, doub
   const bool atVertex = r.s == path.start(m);
   bool paused = t0 < r.pausedUntil;
   if (!paused && r.rate == 0.0) {
-    if (!wantsToLeave(i, r, t0)) return;
+    // Stopped at a turn: move on once the body has caught up, or it would cut the corner.
+    if (!wantsToLeave(i, r, t0) || slack > kCaughtUp) return;
     if (r.s >= limit) {
       wanted = true;
       return;
@@ -233,13 +240,14 @@ void OrderedExecutor::step(double t0, double t1, const std::vector<double>& slac
   free_.resize(n);
   freeKnots_.resize(n);
   auto slackOf = [&](int i) { return slack.empty() ? 0.0 : slack[i]; };
+  const double accel = limits_.maxAccel > 0.0 ? kProfileShare * limits_.maxAccel : kInfinity;
   // Each robot's motion as if nothing held it; kept, since most robots are not held.
   for (int i = 0; i < n; ++i) {
     free_[i] = robots_[i];
     freeKnots_[i].clear();
     bool wanted = false;
     if (profile) {
-      advanceProfile(i, free_[i], t0, t1, kInfinity, wanted);
+      advanceProfile(i, free_[i], t0, t1, kInfinity, slackOf(i), wanted);
       lagging_[i] = 1;
     } else {
       lagging_[i] = !advanceExact(i, free_[i], t0, t1, kInfinity, &freeKnots_[i], wanted);
@@ -252,17 +260,23 @@ void OrderedExecutor::step(double t0, double t1, const std::vector<double>& slac
     changed = false;
     for (int j = 0; j < n; ++j) {
       const double s = robots_[j].s;
-      if (!(freeEnd_[j] > s)) continue;
       const ProgressPath& p = graph_.path(j);
+      // A profile must see a limit as far ahead as it needs to brake.
+      const double reach =
+          profile ? s + robots_[j].rate * (robots_[j].rate / (2.0 * accel) + 2.0 * (t1 - t0))
+                  : freeEnd_[j];
+      if (!(reach > s) || p.segments() == 0) continue;
       double bound = kInfinity;
       int by = -1;
-      const int last = p.stretchOf(p.segmentAt(freeEnd_[j]));
+      const int last = p.stretchOf(p.segmentAt(std::max(reach, freeEnd_[j])));
       for (int k = p.stretchOf(p.segmentAt(s)); k <= last; ++k) {
         for (int idx : graph_.following(j, k)) {
           const Dependency& d = graph_.dependencies()[idx];
           if (!lagging_[d.leader]) continue;
+          // A body off its reference may be anywhere within its slack of it.
+          const double margin = slackOf(d.leader) + slackOf(j);
           const double c =
-              graph_.criticalPoint(d, robots_[d.leader].s - slackOf(d.leader)) - slackOf(j);
+              graph_.criticalPoint(d, robots_[d.leader].s - slackOf(d.leader), margin) - slackOf(j);
           if (c < bound) {
             bound = c;
             by = d.leader;
@@ -281,14 +295,14 @@ void OrderedExecutor::step(double t0, double t1, const std::vector<double>& slac
   for (int i = 0; i < n; ++i) {
     Robot& r = robots_[i];
     const double before = r.s;
-    const bool bound = bound_[i] < freeEnd_[i];
+    const bool bound = profile ? bound_[i] < kInfinity : bound_[i] < freeEnd_[i];
     if (!bound) {
       r = free_[i];
       for (const Knot& k : freeKnots_[i]) pushKnot(i, k.t, k.s);
       openHold_[i] = -1;
     } else if (profile) {
       bool wanted = false;
-      advanceProfile(i, r, t0, t1, bound_[i], wanted);
+      advanceProfile(i, r, t0, t1, bound_[i], slackOf(i), wanted);
       pushKnot(i, t1, r.s);
       recordHold(i, boundBy_[i], t0, t1,
                  (t1 - t0) * (1.0 - (r.s - before) / (freeEnd_[i] - before)));

@@ -72,7 +72,8 @@ class OrderedExecutor {
   bool advanceExact(int i, Robot& r, double t0, double t1, double limit, std::vector<Knot>* out,
                     bool& wanted) const;
   // Physical mode: a profile with bounded acceleration and speed, braking for the next stop.
-  void advanceProfile(int i, Robot& r, double t0, double t1, double limit, bool& wanted) const;
+  void advanceProfile(int i, Robot& r, double t0, double t1, double limit, double slack,
+                      bool& wanted) const;
   bool wantsToLeave(int i, const Robot& r, double t) const;
   void pushKnot(int i, double t, double s);
   // Robot was held by leader over [from, to] and lost `lost` seconds of driving by it.

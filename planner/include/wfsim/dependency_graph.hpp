@@ -109,7 +109,8 @@ class DependencyGraph {
   // The furthest progress the follower of dependency d may reach while the leader is at
   // leaderProgress: just before the first place on the follower's segment where its disc would
   // reach into the leader's remaining positions on the leader's segment. kInfinity when none.
-  double criticalPoint(const Dependency& d, double leaderProgress) const;
+  // `margin` widens the reach (bodies off their references).
+  double criticalPoint(const Dependency& d, double leaderProgress, double margin = 0.0) const;
 
  private:
   std::vector<ProgressPath> paths_;

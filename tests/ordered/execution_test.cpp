@@ -1,0 +1,250 @@
+#include <gtest/gtest.h>
+
+#include "../oracle.hpp"
+#include "../sim/sim_test_util.hpp"
+#include "wfsim/sim/faults.hpp"
+#include "wfsim/sim/simulator.hpp"
+#include "wfsim/validator.hpp"
+#include "wfsim/wfi.hpp"
+
+namespace wfsim::sim {
+namespace {
+
+SimOptions ordered(Mode mode = Mode::kDetect) {
+  SimOptions o;
+  o.execution = Execution::kOrdered;
+  o.mode = mode;
+  return o;
+}
+
+bool solved(const Plan& p) {
+  const StatValue* v = p.stats.find("solved");
+  return v && std::holds_alternative<bool>(*v) && std::get<bool>(*v);
+}
+
+// Every executed trajectory keeps to its planned path: each executed waypoint lies on it.
+void expectOnPlannedPath(const Plan& plan, const Plan& executed) {
+  for (std::size_t i = 0; i < plan.schedule.size(); ++i) {
+    const auto& pts = plan.schedule[i].trajectory.points;
+    for (const Waypoint& w : executed.schedule[i].trajectory.points) {
+      double best = kInfinity;
+      for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
+        const Vec2 a = pts[k].p, e = pts[k + 1].p - a;
+        const double l2 = e.squaredNorm();
+        const double f = l2 > 0 ? std::clamp((w.p - a).dot(e) / l2, 0.0, 1.0) : 0.0;
+        best = std::min(best, (w.p - (a + e * f)).norm());
+      }
+      if (pts.size() == 1) best = (w.p - pts[0].p).norm();
+      ASSERT_LT(best, 1e-9) << plan.schedule[i].name << " leaves its path at t = " << w.t;
+    }
+  }
+}
+
+// Agent 0 drives along row 2; agent 1 crosses it at (3, 2) first, then agent 0 crosses agent 1's
+// path at (7, 2) first.
+Scenario twoCrossings() {
+  return testing::openScenario(11, 5, {{{0, 2}, {10, 2}}, {{3, 0}, {7, 0}}});
+}
+Plan twoCrossingsPlan(const Scenario& s) {
+  return testing::planOf(s,
+                         {{{0, Vec2(0, 2)}, {0.5, Vec2(0, 2)}, {10.5, Vec2(10, 2)}},
+                          {{0, Vec2(3, 0)}, {4, Vec2(3, 4)}, {8, Vec2(7, 4)}, {12, Vec2(7, 0)}}});
+}
+
+TEST(OrderedExecution, StalledCrossingHoldsInsteadOfColliding) {
+  const Scenario s = twoCrossings();
+  const Plan plan = twoCrossingsPlan(s);
+  ASSERT_TRUE(validatePlan(s, plan).valid());
+  SimOptions timed;
+  timed.delays = {{1, 0.0, 2.0}};
+  EXPECT_GT(simulate(s, plan, timed).robotContacts, 0);
+
+  SimOptions o = ordered();
+  o.delays = timed.delays;
+  const SimResult r = simulate(s, plan, o);
+  EXPECT_EQ(r.robotContacts + r.wallContacts, 0);
+  EXPECT_TRUE(r.allReached);
+  EXPECT_GT(r.agents[0].held, 0.5);
+  ASSERT_FALSE(r.holds.empty());
+  EXPECT_EQ(r.holds.front().agent, 0);
+  EXPECT_EQ(r.holds.front().waitsFor, 1);
+  const Plan executed = executedReference(plan, r);
+  const ValidationReport report = validatePlan(s, executed);
+  EXPECT_TRUE(report.valid()) << (report.conflicts.empty() ? "" : describe(report.conflicts[0], s));
+  expectOnPlannedPath(plan, executed);
+  // Agent 1 is two seconds late; agent 0 waits for it at the first crossing only.
+  EXPECT_NEAR(r.agents[1].arrival, 14.0, 1e-6);
+  EXPECT_GT(r.agents[0].arrival, 10.5);
+}
+
+// An aisle one cell wide: the leader drives from x = 1, its follower one cell behind it.
+Scenario aisle() {
+  Scenario s = testing::openScenario(12, 3, {{{1, 1}, {11, 1}}, {{0, 1}, {10, 1}}});
+  for (int x = 0; x < 12; ++x) {
+    s.map.setBlocked({x, 0}, true);
+    s.map.setBlocked({x, 2}, true);
+  }
+  return s;
+}
+Plan aislePlan(const Scenario& s) {
+  return testing::planOf(
+      s, {{{0, Vec2(1, 1)}, {10, Vec2(11, 1)}}, {{0, Vec2(0, 1)}, {10, Vec2(10, 1)}}});
+}
+
+TEST(OrderedExecution, FollowerDrivesBehindItsLeader) {
+  const Scenario s = aisle();
+  const Plan plan = aislePlan(s);
+  ASSERT_TRUE(validatePlan(s, plan).valid());
+  {
+    // The leader stops for 2 s in mid-aisle: the follower closes up and waits only as long.
+    SimOptions timed;
+    timed.delays = {{0, 3.0, 2.0}};
+    EXPECT_GT(simulate(s, plan, timed).robotContacts, 0);
+    SimOptions o = ordered();
+    o.delays = timed.delays;
+    const SimResult r = simulate(s, plan, o);
+    EXPECT_EQ(r.robotContacts + r.wallContacts, 0);
+    EXPECT_NEAR(r.agents[0].arrival, 12.0, 1e-6);
+    EXPECT_EQ(r.agents[0].held, 0.0);
+    // It gains the gap of 1 - 2r on the stop, then drives on at once behind the leader: waiting
+    // for the leader to leave the aisle would cost it more than 4 s.
+    const double gap = 1.0 - 2 * s.agents[0].radius;
+    EXPECT_NEAR(r.agents[1].held, 2.0 - gap, 0.02);
+    EXPECT_LT(r.agents[1].arrival, 12.0 + 0.02);
+    EXPECT_TRUE(validatePlan(s, executedReference(plan, r)).valid());
+  }
+  {
+    // The follower stalls, the leader does not: nobody is held.
+    SimOptions o = ordered();
+    o.delays = {{1, 3.0, 2.0}};
+    const SimResult r = simulate(s, plan, o);
+    EXPECT_EQ(r.heldTime, 0.0);
+    EXPECT_NEAR(r.agents[0].arrival, 10.0, 1e-9);
+    EXPECT_NEAR(r.agents[1].arrival, 12.0, 1e-6);
+  }
+}
+
+// Undisturbed, ordered execution is the plan: every arrival to 1e-6, nobody held.
+TEST(OrderedExecution, UndisturbedRunReproducesEveryPlannersTiming) {
+  Rng rng(21);
+  const int instances = testing::sanitized() ? 1 : 3;
+  for (int inst = 0; inst < instances; ++inst) {
+    const GridMap map = testing::pillarMap(15, 13, 0.6, rng);
+    const Scenario s = generateWellFormed(map, "", 12, 500 + inst, Layout::kRandom);
+    for (const char* algo : {"c-repair", "aa-repair", "c-sipp", "aa-sipp", "ecbs", "naive"}) {
+      const Plan plan = makePlanner(algo)->solve(s, PlannerOptions{});
+      ASSERT_TRUE(solved(plan)) << algo;
+      const SimResult r = simulate(s, plan, ordered());
+      EXPECT_EQ(r.robotContacts + r.wallContacts, 0) << algo;
+      EXPECT_EQ(r.heldTime, 0.0) << algo;
+      for (std::size_t i = 0; i < s.agents.size(); ++i)
+        EXPECT_NEAR(r.agents[i].arrival, r.agents[i].plannedArrival, 1e-6) << algo << " " << i;
+    }
+  }
+}
+
+// Property: random well-formed instances, every planner's plan, random stalls and delays. The
+// executed motion never overlaps (dense sampling, independent of the closed forms), passes the
+// validator, keeps to the planned paths, and every robot arrives.
+TEST(OrderedExecution, RandomStallsNeverBringRobotsTogether) {
+  Rng rng(8);
+  const int instances = testing::sanitized() ? 2 : 6;
+  for (int inst = 0; inst < instances; ++inst) {
+    const GridMap map = testing::pillarMap(15, 13, 0.6, rng);
+    const Scenario s = generateWellFormed(map, "", 14, 900 + inst, Layout::kRandom);
+    for (const char* algo : {"c-repair", "aa-repair", "c-sipp", "aa-sipp", "ecbs"}) {
+      const Plan plan = makePlanner(algo)->solve(s, PlannerOptions{});
+      ASSERT_TRUE(solved(plan)) << algo;
+      SimOptions o = ordered();
+      o.stalls = Stalls{rng.uniform(0.05, 0.5), 0.5, rng.uniform(0.5, 4.0), rng.next()};
+      o.delays = {{static_cast<int>(rng.below(s.agents.size())), rng.uniform(0, 8), 3.0}};
+      if (inst % 2 == 1) o.slowdown = Slowdown{0.3, 1.5, rng.next()};
+      const SimResult r = simulate(s, plan, o);
+      const std::string what = std::string(algo) + " instance " + std::to_string(inst);
+      EXPECT_EQ(r.robotContacts + r.wallContacts, 0) << what;
+      EXPECT_TRUE(r.allReached) << what;
+      const Plan executed = executedReference(plan, r);
+      const ValidationReport report = validatePlan(s, executed);
+      EXPECT_TRUE(report.conflicts.empty())
+          << what << ": " << describe(report.conflicts.front(), s);
+      EXPECT_TRUE(report.errors.empty()) << what << ": " << report.errors.front();
+      const testing::SampledReport sampled = testing::sampledCheck(s, executed, 0.005);
+      EXPECT_LE(sampled.worstDepth, kContactTolerance) << what << ": " << sampled.where;
+      expectOnPlannedPath(plan, executed);
+      for (std::size_t i = 0; i < s.agents.size(); ++i)
+        EXPECT_GE(r.agents[i].arrival, r.agents[i].plannedArrival - 1e-9) << what;
+    }
+  }
+}
+
+// Physical mode: Box2D bodies track the ordered reference under stalls without a contact.
+TEST(OrderedExecution, PhysicalBodiesTrackTheOrderedReference) {
+  Rng rng(13);
+  const int instances = testing::sanitized() ? 1 : 3;
+  for (int inst = 0; inst < instances; ++inst) {
+    const GridMap map = testing::pillarMap(15, 13, 0.6, rng);
+    const Scenario s = generateWellFormed(map, "", 12, 700 + inst, Layout::kRandom);
+    for (const char* algo : {"aa-repair", "c-sipp"}) {
+      const Plan plan = makePlanner(algo)->solve(s, PlannerOptions{});
+      SimOptions o = ordered(Mode::kPhysical);
+      o.stalls = Stalls{0.2, 1.0, 5.0, 4};
+      const SimResult r = simulate(s, plan, o);
+      EXPECT_EQ(r.robotContacts + r.wallContacts, 0) << algo << " " << inst;
+      EXPECT_TRUE(r.allReached) << algo << " " << inst;
+      EXPECT_LT(r.maxTrackingError, 1e-4) << algo << " " << inst;
+    }
+  }
+}
+
+TEST(OrderedExecution, ResultFileKeepsHoldsAndMotion) {
+  const Scenario s = twoCrossings();
+  const Plan plan = twoCrossingsPlan(s);
+  SimOptions o = ordered();
+  o.delays = {{1, 0.0, 2.0}};
+  o.stalls = Stalls{0.5, 1.0, 2.0, 9};
+  const SimResult r = simulate(s, plan, o);
+  testing::TempDir dir;
+  writeSimResultFile(dir / "r.yaml", r, s);
+  const SimResult back = readSimResultFile(dir / "r.yaml", s);
+  EXPECT_EQ(back.execution, Execution::kOrdered);
+  ASSERT_EQ(back.holds.size(), r.holds.size());
+  for (std::size_t k = 0; k < r.holds.size(); ++k) {
+    EXPECT_EQ(back.holds[k].agent, r.holds[k].agent);
+    EXPECT_EQ(back.holds[k].waitsFor, r.holds[k].waitsFor);
+    EXPECT_EQ(back.holds[k].start, r.holds[k].start);
+    EXPECT_EQ(back.holds[k].end, r.holds[k].end);
+  }
+  ASSERT_EQ(back.executed.size(), r.executed.size());
+  for (std::size_t i = 0; i < r.executed.size(); ++i) {
+    ASSERT_EQ(back.executed[i].points.size(), r.executed[i].points.size());
+    for (std::size_t k = 0; k < r.executed[i].points.size(); ++k) {
+      EXPECT_EQ(back.executed[i].points[k].t, r.executed[i].points[k].t);
+      EXPECT_EQ(back.executed[i].points[k].p, r.executed[i].points[k].p);
+    }
+    EXPECT_EQ(back.agents[i].arrival, r.agents[i].arrival);
+    EXPECT_EQ(back.agents[i].held, r.agents[i].held);
+  }
+  EXPECT_EQ(back.stalls->seed, 9u);
+  EXPECT_EQ(back.dependencies, r.dependencies);
+  // What render draws is what was executed.
+  const Plan drawn = executedReference(plan, back);
+  EXPECT_EQ(drawn.schedule[0].trajectory.arrivalTime(), r.agents[0].arrival);
+}
+
+// Timed execution takes the same stalls from the same seed, as a rewritten schedule.
+TEST(OrderedExecution, TimedStallsShiftTheSchedule) {
+  const Scenario s = twoCrossings();
+  const Plan plan = twoCrossingsPlan(s);
+  const Stalls st{1.0, 2.0, 2.0, 1};
+  const auto draws = drawStalls(plan, st);
+  ASSERT_EQ(draws[1].size(), 3u);
+  const Trajectory t = withStalls(plan.schedule[1].trajectory, draws[1]);
+  EXPECT_DOUBLE_EQ(t.arrivalTime(), 12.0 + 6.0);
+  SimOptions o = ordered();
+  o.stalls = st;
+  const SimResult r = simulate(s, plan, o);
+  EXPECT_NEAR(r.agents[1].arrival, 18.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace wfsim::sim
