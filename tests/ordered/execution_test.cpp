@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "../oracle.hpp"
-#include "../sim/sim_test_util.hpp"
+#include "ordered_test_util.hpp"
 #include "wfsim/sim/faults.hpp"
 #include "wfsim/sim/simulator.hpp"
 #include "wfsim/validator.hpp"
@@ -40,20 +40,9 @@ void expectOnPlannedPath(const Plan& plan, const Plan& executed) {
   }
 }
 
-// Agent 0 drives along row 2; agent 1 crosses it at (3, 2) first, then agent 0 crosses agent 1's
-// path at (7, 2) first.
-Scenario twoCrossings() {
-  return testing::openScenario(11, 5, {{{0, 2}, {10, 2}}, {{3, 0}, {7, 0}}});
-}
-Plan twoCrossingsPlan(const Scenario& s) {
-  return testing::planOf(s,
-                         {{{0, Vec2(0, 2)}, {0.5, Vec2(0, 2)}, {10.5, Vec2(10, 2)}},
-                          {{0, Vec2(3, 0)}, {4, Vec2(3, 4)}, {8, Vec2(7, 4)}, {12, Vec2(7, 0)}}});
-}
-
 TEST(OrderedExecution, StalledCrossingHoldsInsteadOfColliding) {
-  const Scenario s = twoCrossings();
-  const Plan plan = twoCrossingsPlan(s);
+  const Scenario s = testing::twoCrossings();
+  const Plan plan = testing::twoCrossingsPlan(s);
   ASSERT_TRUE(validatePlan(s, plan).valid());
   SimOptions timed;
   timed.delays = {{1, 0.0, 2.0}};
@@ -197,8 +186,8 @@ TEST(OrderedExecution, PhysicalBodiesTrackTheOrderedReference) {
 }
 
 TEST(OrderedExecution, ResultFileKeepsHoldsAndMotion) {
-  const Scenario s = twoCrossings();
-  const Plan plan = twoCrossingsPlan(s);
+  const Scenario s = testing::twoCrossings();
+  const Plan plan = testing::twoCrossingsPlan(s);
   SimOptions o = ordered();
   o.delays = {{1, 0.0, 2.0}};
   o.stalls = Stalls{0.5, 1.0, 2.0, 9};
@@ -233,8 +222,8 @@ TEST(OrderedExecution, ResultFileKeepsHoldsAndMotion) {
 
 // Timed execution takes the same stalls from the same seed, as a rewritten schedule.
 TEST(OrderedExecution, TimedStallsShiftTheSchedule) {
-  const Scenario s = twoCrossings();
-  const Plan plan = twoCrossingsPlan(s);
+  const Scenario s = testing::twoCrossings();
+  const Plan plan = testing::twoCrossingsPlan(s);
   const Stalls st{1.0, 2.0, 2.0, 1};
   const auto draws = drawStalls(plan, st);
   ASSERT_EQ(draws[1].size(), 3u);
