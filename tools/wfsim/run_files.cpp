@@ -10,7 +10,7 @@ ShownRun loadShownRun(const InputOptions& input, const std::string& simPath, std
   if (simPath.empty()) return run;
   run.result = sim::readSimResultFile(simPath, run.scenario);
   const sim::SimResult& r = *run.result;
-  if (!r.delays.empty() || r.slowdown) {
+  if (!r.delays.empty() || r.slowdown || r.stalls || !r.executed.empty()) {
     run.plan = sim::executedReference(run.plan, r);
     if (note) {
       *note << "drawing the executed motion: " << r.delays.size() << " delay(s)"
