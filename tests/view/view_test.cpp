@@ -117,13 +117,13 @@ TEST_F(ViewBrowser, TheContactListOfACollidingRunIsNotEmptyAndJumpsToTheContact)
   Scenario s;
   s.map = GridMap(10, 6);
   s.agents.push_back({"agent0", {1, 3}, {8, 3}});
-  s.agents.push_back({"agent1", {8, 1}, {1, 1}});
+  s.agents.push_back({"agent1", {4, 1}, {4, 5}});
   Plan p;
   p.stats.set("algorithm", std::string("hand-made"));
   p.schedule.push_back(testing::straight("agent0", {{0, Vec2(1, 3)}, {7, Vec2(8, 3)}}));
-  // agent1 cuts through row 3 just as agent0 passes x = 4.5.
-  p.schedule.push_back(
-      testing::straight("agent1", {{0, Vec2(8, 1)}, {3.5, Vec2(4.5, 3)}, {7, Vec2(1, 1)}}));
+  // agent1 cuts through row 3 at full speed just as agent0 passes x = 4.5.
+  p.schedule.push_back(testing::straight(
+      "agent1", {{0, Vec2(4, 1)}, {1.5, Vec2(4, 1)}, {3.5, Vec2(4, 3)}, {5.5, Vec2(4, 5)}}));
   writeRun(s, p);
   const auto sim = testing::runWfsim("simulate s.yaml p.yaml -o sim.yaml", dir.path().string());
   ASSERT_EQ(sim.exitCode, 0) << sim.out;
