@@ -172,5 +172,23 @@ TEST(ViewCli, WritesOneSelfContainedPageOrOneLineAndExitTwo) {
   }
 }
 
+TEST(ViewCli, AnOrderedRunsHoldsGoIntoThePage) {
+  testing::TempDir dir;
+  const std::string map = (testing::scenarioDir() / "warehouse-70x46.map").string();
+  for (const std::string& step :
+       {"generate --map " + map + " --agents 60 --seed 3 -o s.yaml",
+        std::string("plan s.yaml --algo c-repair -o p.yaml"),
+        std::string("simulate s.yaml p.yaml --execution ordered --stalls 0.2:1:5:7 -o sim.yaml"),
+        std::string("view s.yaml p.yaml --sim sim.yaml -o run.html")}) {
+    const auto r = testing::runWfsim(step, dir.path().string());
+    ASSERT_EQ(r.exitCode, 0) << step << "\n" << r.out;
+  }
+  std::ifstream in(dir / "run.html");
+  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Stalls on this crowded instance hold robots behind their leaders: the page gets the holds.
+  EXPECT_NE(page.find("\"holds\":[{\"agent\":"), std::string::npos);
+  EXPECT_NE(page.find("\"waitsFor\":"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace wfsim

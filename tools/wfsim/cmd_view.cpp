@@ -91,6 +91,14 @@ std::string viewerData(const Scenario& s, const Plan& plan, const sim::SimResult
           << ",\"label\":" << jsonString(s.agents[c.a].name + " x " + other) << "}";
     }
   }
+  out << "],\"holds\":[";  // ordered execution: who waited for whom, and when
+  if (result) {
+    for (std::size_t k = 0; k < result->holds.size(); ++k) {
+      const sim::HoldRecord& h = result->holds[k];
+      out << (k ? "," : "") << "{\"agent\":" << h.agent << ",\"waitsFor\":" << h.waitsFor
+          << ",\"start\":" << num(h.start) << ",\"end\":" << num(h.end) << "}";
+    }
+  }
   out << "]}";
   return out.str();
 }
