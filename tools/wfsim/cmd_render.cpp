@@ -101,7 +101,8 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
     const Plan& plan = run.plan;
     const sim::SimResult* c = run.contacts();
     if (!opt->zoom.empty()) opt->render.view.zoom = parseZoom(opt->zoom, s.map);
-    if (!opt->follow.empty()) opt->render.view.follow = findAgent(s, opt->follow, opt->input.scenario);
+    if (!opt->follow.empty())
+      opt->render.view.follow = findAgent(s, opt->follow, opt->input.scenario);
     if (opt->size.empty()) {
       // Fitted to what is shown, so no half of the frame is empty canvas.
       const render::Region shown = opt->render.view.zoom.value_or(render::mapRegion(s.map));
