@@ -37,7 +37,8 @@ target_link_options(fuzz_readers PUBLIC ${sanitize})
 # the planner library to link.
 file(GLOB sim_sources ${root}/sim/src/*.cpp)
 add_library(fuzz_sim STATIC ${sim_sources} ${root}/planner/src/collision.cpp
-  ${root}/planner/src/grid_search.cpp)
+  ${root}/planner/src/grid_search.cpp ${root}/planner/src/dependency_graph.cpp
+  ${root}/planner/src/motion_index.cpp)
 target_include_directories(fuzz_sim PUBLIC ${root}/sim/include PRIVATE ${root}/sim/src)
 target_link_libraries(fuzz_sim PUBLIC fuzz_readers box2d::box2d)
 
