@@ -11,6 +11,9 @@ endif()
 
 option(WFSIM_WERROR "Treat warnings as errors" OFF)
 option(WFSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# One translation unit per test suite and a few for the command: a build from scratch (CI) parses
+# GoogleTest and CLI11 a few times instead of sixty; edit-compile cycles are quicker without it.
+option(WFSIM_UNITY_BUILD "Compile the test suites and the command as unity builds" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(WFSIM_WERROR)

@@ -15,6 +15,7 @@ function(wfsim_suite suite)
     WFSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     WFSIM_BINARY="$<TARGET_FILE:wfsim>")
   add_dependencies(${name} wfsim)
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${WFSIM_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 0)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 

@@ -11,20 +11,20 @@ namespace {
 using testing::countLines;
 using testing::runWfsim;
 
-constexpr const char* kSweep =
+constexpr const char* kResumeSweep =
     "bench --maps empty-64-64 --agents 8,12 --seeds 1-3 --algos naive,c-repair";
-constexpr std::size_t kRuns = 2 * 3 * 2;
+constexpr std::size_t kResumeRuns = 2 * 3 * 2;
 
 // A second run over a finished sweep does nothing and leaves the file as it was.
 TEST(BenchResume, FinishedSweepIsSkipped) {
   testing::TempDir dir;
   const std::string out = (dir / "r.csv").string();
-  ASSERT_EQ(runWfsim(std::string(kSweep) + " -o " + out).exitCode, 0);
+  ASSERT_EQ(runWfsim(std::string(kResumeSweep) + " -o " + out).exitCode, 0);
   const std::string before = testing::readText(out);
-  EXPECT_EQ(countLines(before), kRuns + 1);
-  const auto again = runWfsim(std::string(kSweep) + " -o " + out);
+  EXPECT_EQ(countLines(before), kResumeRuns + 1);
+  const auto again = runWfsim(std::string(kResumeSweep) + " -o " + out);
   EXPECT_EQ(again.exitCode, 0) << again.out;
-  EXPECT_NE(again.out.find("0 runs (" + std::to_string(kRuns) + " skipped)"), std::string::npos)
+  EXPECT_NE(again.out.find("0 runs (" + std::to_string(kResumeRuns) + " skipped)"), std::string::npos)
       << again.out;
   EXPECT_EQ(testing::readText(out), before);
 }
@@ -34,9 +34,9 @@ TEST(BenchResume, FinishedSweepIsSkipped) {
 TEST(BenchResume, ResumeRunsOnlyTheMissingRowsAndDropsATornLine) {
   testing::TempDir dir;
   const std::string out = (dir / "r.csv").string();
-  ASSERT_EQ(runWfsim(std::string(kSweep) + " -o " + (dir / "full.csv").string()).exitCode, 0);
+  ASSERT_EQ(runWfsim(std::string(kResumeSweep) + " -o " + (dir / "full.csv").string()).exitCode, 0);
   const testing::Csv full = testing::readCsv(dir / "full.csv");
-  ASSERT_EQ(full.rows.size(), kRuns);
+  ASSERT_EQ(full.rows.size(), kResumeRuns);
 
   // Keep the header and the first 5 rows whole, and half of the 6th, as a killed run leaves it.
   const std::string text = testing::readText(dir / "full.csv");
@@ -45,17 +45,17 @@ TEST(BenchResume, ResumeRunsOnlyTheMissingRowsAndDropsATornLine) {
   const std::size_t sixthEnd = text.find('\n', cut);
   testing::writeText(out, text.substr(0, cut) + text.substr(cut, (sixthEnd - cut) / 2));
 
-  const auto r = runWfsim(std::string(kSweep) + " -o " + out);
+  const auto r = runWfsim(std::string(kResumeSweep) + " -o " + out);
   ASSERT_EQ(r.exitCode, 0) << r.out;
   EXPECT_NE(r.out.find("dropped the torn last line"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find(std::to_string(kRuns - 5) + " runs (5 skipped)"), std::string::npos)
+  EXPECT_NE(r.out.find(std::to_string(kResumeRuns - 5) + " runs (5 skipped)"), std::string::npos)
       << r.out;
   const testing::Csv resumed = testing::readCsv(out);
   EXPECT_EQ(resumed.malformed, 0);
-  ASSERT_EQ(resumed.rows.size(), kRuns);
+  ASSERT_EQ(resumed.rows.size(), kResumeRuns);
   std::set<std::string> keys;
   for (const auto& row : resumed.rows) keys.insert(testing::runKey(row));
-  EXPECT_EQ(keys.size(), kRuns) << "a run was done twice";
+  EXPECT_EQ(keys.size(), kResumeRuns) << "a run was done twice";
   // The first five rows were kept as they were, timings included.
   for (std::size_t i = 0; i < 5; ++i) {
     EXPECT_EQ(resumed.rows[i], full.rows[i]);
@@ -84,11 +84,11 @@ TEST(BenchResume, TornHeaderStartsAfresh) {
 TEST(BenchResume, ListShowsOnlyTheRunsStillToDo) {
   testing::TempDir dir;
   const std::string out = (dir / "r.csv").string();
-  const std::string shard = std::string(kSweep) + " --shard 2/4 -o " + out;
-  EXPECT_EQ(countLines(runWfsim(shard + " --list").out), kRuns / 4);
+  const std::string shard = std::string(kResumeSweep) + " --shard 2/4 -o " + out;
+  EXPECT_EQ(countLines(runWfsim(shard + " --list").out), kResumeRuns / 4);
   ASSERT_EQ(runWfsim(shard).exitCode, 0);
   EXPECT_EQ(runWfsim(shard + " --list").out, "");
-  EXPECT_EQ(countLines(runWfsim(std::string(kSweep) + " --list -o " + out).out), kRuns - kRuns / 4);
+  EXPECT_EQ(countLines(runWfsim(std::string(kResumeSweep) + " --list -o " + out).out), kResumeRuns - kResumeRuns / 4);
 }
 
 }  // namespace

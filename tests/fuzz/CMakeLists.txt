@@ -31,7 +31,7 @@ add_library(fuzz_readers STATIC
   ${root}/planner/src/discrete/grid_graph.cpp)
 target_include_directories(fuzz_readers PUBLIC ${root}/planner/include PRIVATE ${root}/planner/src)
 target_link_libraries(fuzz_readers PUBLIC Eigen3::Eigen yaml-cpp)
-target_compile_options(fuzz_readers PUBLIC ${sanitize} -fsanitize=fuzzer-no-link -O1 -g)
+target_compile_options(fuzz_readers PUBLIC ${sanitize} -fsanitize=fuzzer-no-link -O1 -gline-tables-only)
 target_link_options(fuzz_readers PUBLIC ${sanitize})
 
 # The simulation result reader lives with the simulator, which needs Box2D and the geometry of
