@@ -24,7 +24,8 @@ TEST(BenchResume, FinishedSweepIsSkipped) {
   EXPECT_EQ(countLines(before), kResumeRuns + 1);
   const auto again = runWfsim(std::string(kResumeSweep) + " -o " + out);
   EXPECT_EQ(again.exitCode, 0) << again.out;
-  EXPECT_NE(again.out.find("0 runs (" + std::to_string(kResumeRuns) + " skipped)"), std::string::npos)
+  EXPECT_NE(again.out.find("0 runs (" + std::to_string(kResumeRuns) + " skipped)"),
+            std::string::npos)
       << again.out;
   EXPECT_EQ(testing::readText(out), before);
 }
@@ -88,7 +89,8 @@ TEST(BenchResume, ListShowsOnlyTheRunsStillToDo) {
   EXPECT_EQ(countLines(runWfsim(shard + " --list").out), kResumeRuns / 4);
   ASSERT_EQ(runWfsim(shard).exitCode, 0);
   EXPECT_EQ(runWfsim(shard + " --list").out, "");
-  EXPECT_EQ(countLines(runWfsim(std::string(kResumeSweep) + " --list -o " + out).out), kResumeRuns - kResumeRuns / 4);
+  EXPECT_EQ(countLines(runWfsim(std::string(kResumeSweep) + " --list -o " + out).out),
+            kResumeRuns - kResumeRuns / 4);
 }
 
 }  // namespace

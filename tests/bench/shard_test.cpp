@@ -25,7 +25,8 @@ std::multiset<std::string> deterministicRows(const testing::Csv& csv) {
 // each once, with the same deterministic figures.
 TEST(BenchShard, ShardsTogetherGiveTheWholeSweep) {
   testing::TempDir dir;
-  const auto whole = runWfsim(std::string(kShardSweep) + " --jobs 2 -o " + (dir / "whole.csv").string());
+  const auto whole =
+      runWfsim(std::string(kShardSweep) + " --jobs 2 -o " + (dir / "whole.csv").string());
   ASSERT_EQ(whole.exitCode, 0) << whole.out;
   const testing::Csv all = testing::readCsv(dir / "whole.csv");
   ASSERT_EQ(all.rows.size(), kShardRuns);
@@ -63,8 +64,10 @@ TEST(BenchShard, ShardsTogetherGiveTheWholeSweep) {
 // --jobs changes nothing but the timings, and the rows come in the run list's order.
 TEST(BenchShard, ParallelRunsWriteTheSameRowsInOrder) {
   testing::TempDir dir;
-  const auto one = runWfsim(std::string(kShardSweep) + " --jobs 1 -o " + (dir / "one.csv").string());
-  const auto two = runWfsim(std::string(kShardSweep) + " --jobs 2 -o " + (dir / "two.csv").string());
+  const auto one =
+      runWfsim(std::string(kShardSweep) + " --jobs 1 -o " + (dir / "one.csv").string());
+  const auto two =
+      runWfsim(std::string(kShardSweep) + " --jobs 2 -o " + (dir / "two.csv").string());
   ASSERT_EQ(one.exitCode, 0) << one.out;
   ASSERT_EQ(two.exitCode, 0) << two.out;
   const testing::Csv a = testing::readCsv(dir / "one.csv");
