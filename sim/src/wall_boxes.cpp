@@ -1,6 +1,6 @@
 #include "wfsim/sim/wall_boxes.hpp"
 
-#include "wfsim/grid_search.hpp"
+#include "wfsim/collision.hpp"
 
 #include <algorithm>
 #include <cmath>

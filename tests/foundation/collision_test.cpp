@@ -255,5 +255,75 @@ TEST(MotionIndex, AlongAMoveEveryPieceThatCanHitIsVisitedOnce) {
   EXPECT_GT(skipped, 10000);  // and most pieces are not read at all
 }
 
+TEST(CellWalk, VisitsEveryCellNearTheSegmentOnceAndTellsItsPart) {
+  Rng rng(2024);
+  int near = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Vec2 a(rng.uniform(-2, 12), rng.uniform(-2, 9));
+    const Vec2 b = trial % 7 == 0 ? a : Vec2(rng.uniform(-2, 12), rng.uniform(-2, 9));
+    const double r = trial % 3 == 0 ? kDefaultRadius : rng.uniform(0.0, 1.2);
+    const CellBox box = trial % 2 ? CellBox{} : CellBox{0, 0, 9, 7};
+    std::map<std::pair<int, int>, int> plain, parts;
+    forEachCellAlong(a, b, r, box, [&](Cell c) { ++plain[{c.x, c.y}]; });
+    forEachCellAlong(a, b, r, box, [&](Cell c, double lo, double hi) {
+      ++parts[{c.x, c.y}];
+      // The segment lies within the grown square over [lo, hi] (checked at three points).
+      EXPECT_LE(lo, hi);
+      for (double s : {lo, hi, 0.5 * (lo + hi)}) {
+        const Vec2 p = a + (b - a) * s;
+        EXPECT_LE(std::abs(p.x() - c.x), 0.5 + r + 1e-9) << "trial " << trial;
+        EXPECT_LE(std::abs(p.y() - c.y), 0.5 + r + 1e-9) << "trial " << trial;
+      }
+    });
+    // Oracle: every cell of the box whose square lies within r of the segment (with a margin
+    // for the boundary), by its distance.
+    for (int y = -4; y <= 12; ++y) {
+      for (int x = -4; x <= 15; ++x) {
+        if (x < box.x0 || x > box.x1 || y < box.y0 || y > box.y1) continue;
+        if (segmentCellDistance(a, b, {x, y}) >= r - 1e-9) continue;
+        ++near;
+        EXPECT_EQ(plain[{x, y}], 1) << "trial " << trial << " cell " << x << "," << y;
+        EXPECT_EQ(parts[{x, y}], 1) << "trial " << trial << " cell " << x << "," << y;
+      }
+    }
+    for (const auto& [cell, count] : parts) {
+      EXPECT_EQ(count, 1);
+      EXPECT_EQ(plain.count(cell), 1u) << "the walk with parts visits a subset";
+    }
+  }
+  EXPECT_GT(near, 20000);
+}
+
+TEST(CellWalk, LineOfSightAgreesWithEveryCellOfTheMap) {
+  Rng rng(41);
+  int blocked = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const GridMap map = testing::randomMap(rng, 14, 11, 0.12);
+    const double r = trial % 3 == 0 ? kDefaultRadius : rng.uniform(0.05, 0.8);
+    Vec2 a = centerOf(testing::randomCell(rng, map)), b = centerOf(testing::randomCell(rng, map));
+    if (trial % 4 == 1) {  // off-centre points and points outside the map as well
+      a += Vec2(rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5));
+      b += Vec2(rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5));
+    }
+    if (trial % 9 == 0) b = a;
+    // Oracle: every cell of the map and a border of outside cells, by its distance.
+    double deepest = -kInfinity;
+    for (int y = -3; y < map.height() + 3; ++y) {
+      for (int x = -3; x < map.width() + 3; ++x) {
+        if (map.blocked({x, y})) deepest = std::max(deepest, r - segmentCellDistance(a, b, {x, y}));
+      }
+    }
+    const bool clear = deepest <= kPlanningTolerance;
+    EXPECT_EQ(discLineOfSight(map, a, b, r, nullptr), clear) << "trial " << trial;
+    const WallPenetration w = wallPenetration(map, a, b, r, nullptr);
+    if (deepest > 0.0) EXPECT_DOUBLE_EQ(w.depth, deepest) << "trial " << trial;
+    if (deepest <= 0.0) EXPECT_LE(w.depth, 0.0) << "trial " << trial;
+    blocked += clear ? 0 : 1;
+  }
+  // Both answers occur often enough for the comparison to mean something.
+  EXPECT_GT(blocked, 3000 / 5);
+  EXPECT_LT(blocked, 3000 * 9 / 10);
+}
+
 }  // namespace
 }  // namespace wfsim

@@ -38,6 +38,7 @@ target_link_options(fuzz_readers PUBLIC ${sanitize})
 # the planner library to link.
 file(GLOB sim_sources ${root}/sim/src/*.cpp)
 add_library(fuzz_sim STATIC ${sim_sources} ${root}/planner/src/geometry/collision.cpp
+  ${root}/planner/src/geometry/walls.cpp
   ${root}/planner/src/search/grid_search.cpp ${root}/planner/src/analysis/dependency_graph.cpp
   ${root}/planner/src/index/motion_index.cpp)
 target_include_directories(fuzz_sim PUBLIC ${root}/sim/include PRIVATE ${root}/sim/src ${root}/planner/src)

@@ -5,6 +5,7 @@
 #include "oracle.hpp"
 #include "run_planner.hpp"
 #include "test_util.hpp"
+#include "wfsim/collision.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/grid_search.hpp"
 #include "wfsim/lower_bounds.hpp"

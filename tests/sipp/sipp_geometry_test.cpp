@@ -3,11 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "../../planner/src/sipp/sipp_geometry.hpp"
 #include "random_motion.hpp"
-#include "wfsim/grid_search.hpp"
 #include "wfsim/rng.hpp"
 
 namespace wfsim {
@@ -16,29 +17,6 @@ namespace {
 using testing::randomCell;
 using testing::randomMap;
 using testing::randomTrajectory;
-
-TEST(SippGeometry, FastLineOfSightDecidesLikeTheCore) {
-  Rng rng(41);
-  int seen = 0, blocked = 0;
-  for (int trial = 0; trial < 4000; ++trial) {
-    const GridMap map = randomMap(rng, 14, 11, 0.12);
-    const double r = trial % 3 == 0 ? kDefaultRadius : rng.uniform(0.05, 0.8);
-    Vec2 a = centerOf(randomCell(rng, map)), b = centerOf(randomCell(rng, map));
-    if (trial % 4 == 1) {  // off-centre points and points outside the map as well
-      a += Vec2(rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5));
-      b += Vec2(rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5));
-    }
-    if (trial % 9 == 0) b = a;
-    const bool core = discLineOfSight(map, a, b, r, nullptr);
-    EXPECT_EQ(sipp::discLineOfSightFast(map, a, b, r), core)
-        << "trial " << trial << " a " << a.transpose() << " b " << b.transpose() << " r " << r;
-    ++seen;
-    blocked += core ? 0 : 1;
-  }
-  // Both answers occur often enough for the comparison to mean something.
-  EXPECT_GT(blocked, seen / 5);
-  EXPECT_LT(blocked, seen * 9 / 10);
-}
 
 TEST(SippGeometry, ReservedDiscsAgreeWithSampledDistances) {
   Rng rng(5);
@@ -152,28 +130,45 @@ TEST(SippGeometry, DensifiedKeepsTheTimedPath) {
   }
 }
 
-TEST(SippGeometry, IncrementalTableEqualsSafeIntervalsFromTheIndex) {
+TEST(SippGeometry, CachedIntervalsAtCentresEqualAFreshMergeAsTrajectoriesComeAndGo) {
   Rng rng(314);
   GridMap map(7, 6);
   for (int trial = 0; trial < 40; ++trial) {
     const double r = trial % 2 ? kDefaultRadius : rng.uniform(0.2, 0.5);
     MotionIndex index(map.width(), map.height());
-    sipp::SafeIntervalTable table(map, r);
     int split = 0;
+    std::set<int> removed;
     for (int k = 0; k < 8; ++k) {
-      const Trajectory tr = randomTrajectory(rng, map);
-      const double rk = rng.uniform(0.2, 0.5);
-      index.add(k, tr, rk);
-      table.add(tr, rk);
+      index.add(k, randomTrajectory(rng, map), rng.uniform(0.2, 0.5));
+      if (k % 3 == 2) {
+        index.removeAgent(k - 1);
+        removed.insert(k - 1);
+      }
       for (int c = 0; c < map.cellCount(); ++c) {
-        const std::vector<Interval> core = safeIntervals(index, centerOf(map.cellAt(c)), r);
-        const std::vector<Interval>& mine = table.at(c);
-        ASSERT_EQ(mine.size(), core.size()) << "trial " << trial << " cell " << c;
-        for (std::size_t i = 0; i < core.size(); ++i) {
-          EXPECT_EQ(mine[i].lo, core[i].lo);
-          EXPECT_EQ(mine[i].hi, core[i].hi);
+        const Vec2 p = centerOf(map.cellAt(c));
+        // Oracle: every indexed piece's forbidden times, merged, and the gaps between them.
+        std::vector<Interval> forbidden;
+        for (const MotionIndex::Entry& e : index.entries()) {
+          if (removed.count(e.agent)) continue;  // its slot is free
+          const Interval iv = forbiddenDepartures(p, p, 0.0, r, e.motion, e.radius);
+          if (!iv.empty()) forbidden.push_back(iv);
         }
-        split += core.size() > 1 ? 1 : 0;
+        std::sort(forbidden.begin(), forbidden.end(),
+                  [](const Interval& x, const Interval& y) { return x.lo < y.lo; });
+        std::vector<Interval> expected;
+        double t = 0.0;
+        for (const Interval& iv : forbidden) {
+          if (iv.lo > t) expected.push_back({t, iv.lo});
+          t = std::max(t, iv.hi);
+        }
+        if (std::isfinite(t)) expected.push_back({t, kInfinity});
+        const std::vector<Interval> cached = safeIntervals(index, p, r);
+        ASSERT_EQ(cached.size(), expected.size()) << "trial " << trial << " cell " << c;
+        for (std::size_t i = 0; i < expected.size(); ++i) {
+          EXPECT_EQ(cached[i].lo, expected[i].lo);
+          EXPECT_EQ(cached[i].hi, expected[i].hi);
+        }
+        split += expected.size() > 1 ? 1 : 0;
       }
     }
     EXPECT_GT(split, 0);

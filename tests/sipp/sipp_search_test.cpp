@@ -76,9 +76,9 @@ TEST(SippSearch, LazyCardinalSearchArrivesAsEarlyAsAnEagerOne) {
       const Cell start = testing::randomCell(rng, map), goal = testing::randomCell(rng, map);
       if (map.blocked(start) || map.blocked(goal)) continue;
       const double r = q % 2 ? kDefaultRadius : rng.uniform(0.2, 0.45);
-      space.reset(index, reserved, nullptr, r, 1.0);
+      space.reset(index, reserved, r, 1.0);
       const double reference = eagerArrival(space, start, goal);
-      space.reset(index, reserved, nullptr, r, 1.0);
+      space.reset(index, reserved, r, 1.0);
       const sipp::SearchResult found = search.run(space, start, goal, Deadline(60.0));
       if (!std::isfinite(reference)) {
         EXPECT_NE(found.status, sipp::SearchResult::Status::kFound) << "trial " << trial;

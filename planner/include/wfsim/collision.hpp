@@ -1,9 +1,16 @@
 #pragma once
 
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <cstdint>
 #include <optional>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "wfsim/geometry.hpp"
+#include "wfsim/grid_map.hpp"
 #include "wfsim/trajectory.hpp"
 
 namespace wfsim {
@@ -51,5 +58,96 @@ std::optional<Contact> firstContact(const Trajectory& a, double ra, const Trajec
 Interval forbiddenDepartures(const Vec2& from, const Vec2& to, double duration, double r,
                              const Motion& other, double rOther,
                              double tolerance = kPlanningTolerance);
+
+// A rectangle of cells, bounds included.
+struct CellBox {
+  int x0 = INT_MIN / 2;
+  int y0 = INT_MIN / 2;
+  int x1 = INT_MAX / 2;
+  int y1 = INT_MAX / 2;
+};
+
+namespace detail {
+// Calls f; true when it returns bool and says stop.
+template <class F, class... A>
+bool callStops(F& f, A&&... args) {
+  if constexpr (std::is_same_v<std::invoke_result_t<F&, A&&...>, bool>) {
+    return f(std::forward<A>(args)...);
+  } else {
+    f(std::forward<A>(args)...);
+    return false;
+  }
+}
+}  // namespace detail
+
+// The one walk of the cells near a segment, which line of sight, the walls' check and the motion
+// index share: calls f for every cell of `box` whose square, grown by r on each side, holds a
+// point of the segment a-b, column by column and each column by rising y. It visits O(length)
+// cells, not the segment's bounding box. An f(Cell, double lo, double hi) is also told the part
+// [lo, hi] of the segment (as fractions of it) within that grown square; an f(Cell) is called for
+// a few more cells near those (cheaper when the caller's own test decides anyway). An f that
+// returns bool stops the walk by returning true, and the walk then returns true.
+template <class F>
+bool forEachCellAlong(const Vec2& a, const Vec2& b, double r, const CellBox& box, F&& f) {
+  constexpr bool kWithParts = std::is_invocable_v<F, Cell, double, double>;
+  const Vec2 d = b - a;
+  const double reach = 0.5 + r;
+  // The fractions of the segment whose coordinate `axis` lies within reach of c.
+  auto near = [&](int axis, int c, double& lo, double& hi) {
+    if (std::abs(d[axis]) < 1e-12) {
+      lo = 0.0;
+      hi = std::abs(a[axis] - c) <= reach ? 1.0 : -1.0;
+      return;
+    }
+    double u = (c - reach - a[axis]) / d[axis], v = (c + reach - a[axis]) / d[axis];
+    if (u > v) std::swap(u, v);
+    lo = std::max(0.0, u);
+    hi = std::min(1.0, v);
+  };
+  auto cellOf = [](double v) { return static_cast<int>(std::floor(v + 0.5)); };
+  const int x0 = std::max(box.x0, cellOf(std::min(a.x(), b.x()) - r));
+  const int x1 = std::min(box.x1, cellOf(std::max(a.x(), b.x()) + r));
+  for (int x = x0; x <= x1; ++x) {
+    double xlo, xhi;
+    near(0, x, xlo, xhi);
+    if (xlo > xhi) continue;
+    const double ya = a.y() + xlo * d.y(), yb = a.y() + xhi * d.y();
+    const int y0 = std::max(box.y0, cellOf(std::min(ya, yb) - r));
+    const int y1 = std::min(box.y1, cellOf(std::max(ya, yb) + r));
+    for (int y = y0; y <= y1; ++y) {
+      if constexpr (kWithParts) {
+        double ylo, yhi;
+        near(1, y, ylo, yhi);
+        const double lo = std::max(xlo, ylo), hi = std::min(xhi, yhi);
+        if (lo <= hi && detail::callStops(f, Cell{x, y}, lo, hi)) return true;
+      } else {
+        if (detail::callStops(f, Cell{x, y})) return true;
+      }
+    }
+  }
+  return false;
+}
+
+// Distance from the segment a-b to the unit square of cell c.
+double segmentCellDistance(const Vec2& a, const Vec2& b, Cell c);
+
+// The deepest a disc of radius r swept along the segment a-b reaches into a blocked cell (cells
+// outside the map count as blocked); depth <= 0 when it keeps clear. `extraBlocked` (may be null)
+// blocks more cells, by index.
+struct WallPenetration {
+  double depth = -kInfinity;
+  Cell cell;
+};
+WallPenetration wallPenetration(const GridMap& map, const Vec2& a, const Vec2& b, double r,
+                                const std::vector<std::uint8_t>* extraBlocked);
+
+// True when that disc overlaps no blocked cell deeper than the planning tolerance.
+bool discLineOfSight(const GridMap& map, const Vec2& a, const Vec2& b, double r,
+                     const std::vector<std::uint8_t>* extraBlocked);
+
+// The same for walls; the cells marked in `occupied` instead each hold a disc of radius
+// occupantRadius at their centre, which the swept disc may touch but not overlap.
+bool discLineOfSightAmongDiscs(const GridMap& map, const Vec2& a, const Vec2& b, double r,
+                               const std::vector<std::uint8_t>& occupied, double occupantRadius);
 
 }  // namespace wfsim

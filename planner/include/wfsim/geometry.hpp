@@ -8,8 +8,8 @@ namespace wfsim {
 
 using Vec2 = Eigen::Vector2d;
 
-// Two discs whose overlap depth is at most this are touching, not colliding. Every collision
-// decision in the project (planners, validator, physics) uses this one constant.
+// Two discs whose overlap depth is at most this are touching, not colliding: the validator and
+// the physics judge contacts by it, and the tolerances below are fractions of it.
 inline constexpr double kContactTolerance = 1e-6;
 
 // Planners keep half of that tolerance in hand, so that float rounding in a plan never turns a
@@ -38,5 +38,8 @@ inline double segmentDistance2(const Vec2& a, const Vec2& b, const Vec2& c, cons
   return std::min(std::min(pointSegmentDistance2(a, c, d), pointSegmentDistance2(b, c, d)),
                   std::min(pointSegmentDistance2(c, a, b), pointSegmentDistance2(d, a, b)));
 }
+
+// Distance from the segment a-b to the axis-aligned box [lo, hi]; 0 when they meet.
+double segmentBoxDistance(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi);
 
 }  // namespace wfsim

@@ -8,31 +8,6 @@
 
 namespace wfsim {
 
-// The deepest a disc of radius r swept along the segment a-b reaches into a blocked cell (cells
-// outside the map count as blocked); depth <= 0 when it keeps clear. `extraBlocked` (may be null)
-// blocks more cells, by index.
-struct WallPenetration {
-  double depth = -kInfinity;
-  Cell cell;
-};
-WallPenetration wallPenetration(const GridMap& map, const Vec2& a, const Vec2& b, double r,
-                                const std::vector<std::uint8_t>* extraBlocked);
-
-// True when that disc overlaps no blocked cell deeper than the planning tolerance.
-bool discLineOfSight(const GridMap& map, const Vec2& a, const Vec2& b, double r,
-                     const std::vector<std::uint8_t>* extraBlocked);
-
-// The same for walls; the cells marked in `occupied` instead each hold a disc of radius
-// occupantRadius at their centre, which the swept disc may touch but not overlap.
-bool discLineOfSightAmongDiscs(const GridMap& map, const Vec2& a, const Vec2& b, double r,
-                               const std::vector<std::uint8_t>& occupied, double occupantRadius);
-
-// Distance from the segment a-b to the axis-aligned box [lo, hi]; 0 when they meet.
-double segmentBoxDistance(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi);
-
-// Distance from the segment a-b to the unit square of cell c.
-double segmentCellDistance(const Vec2& a, const Vec2& b, Cell c);
-
 // Reusable single-agent searches on the grid: flat arrays by cell index, no allocation per call
 // after the first.
 class GridSearch {

@@ -63,44 +63,17 @@ class MotionIndex {
   void forEachAlong(const Vec2& a, const Vec2& b, double r, double duration, double t0, double t1,
                     F&& f) const {
     ++stamp_;
-    const Vec2 d = b - a;
-    const double reach = 0.5 + r;  // a cell is read while the disc's box overlaps its square
-    // The fractions s of the move at which coordinate `axis` is within reach of c.
-    auto near = [&](int axis, int c, double& lo, double& hi) {
-      if (std::abs(d[axis]) < 1e-12) {
-        lo = 0.0;
-        hi = std::abs(a[axis] - c) <= reach ? 1.0 : -1.0;
-        return;
-      }
-      double u = (c - reach - a[axis]) / d[axis], v = (c + reach - a[axis]) / d[axis];
-      if (u > v) std::swap(u, v);
-      lo = std::max(0.0, u);
-      hi = std::min(1.0, v);
-    };
-    const int x0 = clampX(std::min(a.x(), b.x()) - r), x1 = clampX(std::max(a.x(), b.x()) + r);
-    for (int x = x0; x <= x1; ++x) {
-      double xlo, xhi;
-      near(0, x, xlo, xhi);
-      if (xlo > xhi) continue;
-      const double ya = a.y() + xlo * d.y(), yb = a.y() + xhi * d.y();
-      const int y0 = clampY(std::min(ya, yb) - r), y1 = clampY(std::max(ya, yb) + r);
-      for (int y = y0; y <= y1; ++y) {
-        double ylo, yhi;
-        near(1, y, ylo, yhi);
-        const double lo = std::max(xlo, ylo), hi = std::min(xhi, yhi);
-        if (lo > hi) continue;
-        const double from = t0 + lo * duration, until = t1 + hi * duration;
-        for (const Filed& p : buckets_[y * width_ + x]) {
-          if (p.t1 < from || p.t0 > until || seen_[p.id] == stamp_) continue;
-          seen_[p.id] = stamp_;
-          if constexpr (std::is_same_v<decltype(f(entries_[p.id])), bool>) {
-            if (f(entries_[p.id])) return;  // the caller has its answer
-          } else {
-            f(entries_[p.id]);
-          }
-        }
-      }
-    }
+    forEachCellAlong(a, b, r, CellBox{0, 0, width_ - 1, height_ - 1},
+                     [&](Cell c, double lo, double hi) {
+                       const double from = t0 + lo * duration, until = t1 + hi * duration;
+                       for (const Filed& p : buckets_[c.y * width_ + c.x]) {
+                         if (p.t1 < from || p.t0 > until || seen_[p.id] == stamp_) continue;
+                         seen_[p.id] = stamp_;
+                         if (detail::callStops(f, entries_[p.id]))
+                           return true;  // the caller has its answer
+                       }
+                       return false;
+                     });
   }
 
  private:

@@ -96,7 +96,7 @@ bool SingleRobotPlanner::planSipp(const Agent& agent, Cell from, double startTim
   Cell at = from;
   double t = startTime;
   for (std::size_t gi = 0; gi < goals.size(); ++gi) {
-    space_.reset(index, reserved_, nullptr, agent.radius, agent.speed);
+    space_.reset(index, reserved_, agent.radius, agent.speed);
     space_.setStartTime(t);
     const bool last = gi + 1 == goals.size();
     sipp::SearchResult r = sipp_.runFrom(space_, at, t, goals[gi], last || restAtEveryGoal, never);

@@ -106,13 +106,6 @@ class SippPlanner : public Planner {
     a.expansions.assign(n, 0);
     MotionIndex index(map.width(), map.height());
     sipp::ReservedDiscs reserved(map);
-    // One table serves every agent when they all share a radius (the usual case).
-    std::optional<sipp::SafeIntervalTable> table;
-    if (std::all_of(scenario.agents.begin(), scenario.agents.end(),
-                    [&](const Agent& x) { return x.radius == scenario.agents[0].radius; }) &&
-        n > 0) {
-      table.emplace(map, scenario.agents[0].radius);
-    }
     for (const Agent& agent : scenario.agents) reserved.reserve(agent.start, agent.radius);
     for (std::size_t k = 0; k < order.size(); ++k) {
       const int i = order[k];
@@ -123,7 +116,7 @@ class SippPlanner : public Planner {
         return a;
       }
       reserved.release(agent.start);
-      space.reset(index, reserved, table ? &*table : nullptr, agent.radius, agent.speed);
+      space.reset(index, reserved, agent.radius, agent.speed);
       SearchResult r = search.run(space, agent.start, agent.goal, deadline);
       a.expansions[i] = r.expansions;
       a.totalExpansions += r.expansions;
@@ -135,7 +128,6 @@ class SippPlanner : public Planner {
       }
       const Trajectory fixed = anyAngle_ ? sipp::densified(r.trajectory) : r.trajectory;
       index.add(i, fixed, agent.radius);
-      if (table) table->add(fixed, agent.radius);
       a.trajectories[i] = std::move(r.trajectory);
     }
     return a;

@@ -13,10 +13,6 @@
 
 namespace wfsim::sipp {
 
-// The same decision as discLineOfSight(map, a, b, r, nullptr), but visiting only the cells that
-// can lie within r of the segment (O(length) rather than the bounding box's area).
-bool discLineOfSightFast(const GridMap& map, const Vec2& a, const Vec2& b, double r);
-
 // Resting discs at cell centres: the start cells of the agents not yet planned (revised
 // prioritized planning). Static while one agent is planned.
 class ReservedDiscs {
@@ -30,8 +26,8 @@ class ReservedDiscs {
   double maxRadius() const { return maxRadius_; }
 
  private:
+  CellBox cells_;  // the map's
   int width_;
-  int height_;
   double maxRadius_ = 0.0;
   std::vector<double> radius_;  // by cell index; 0 when the cell is not reserved
 };
@@ -48,27 +44,6 @@ class IntervalQueries {
                                           double latest);
 
  private:
-  std::vector<Interval> scratch_;
-};
-
-// The safe intervals of every cell for discs of one radius, brought up to date as each trajectory
-// is fixed: every agent then reads them instead of recomputing them from the index, and each
-// piece of a trajectory is examined once, for the few cells it reaches. Equal to safeIntervals()
-// from time 0.
-class SafeIntervalTable {
- public:
-  SafeIntervalTable(const GridMap& map, double radius);
-  double radius() const { return radius_; }
-  void add(const Trajectory& trajectory, double radius);
-  const std::vector<Interval>& at(int cell) const { return cells_[cell]; }
-
- private:
-  void subtract(int cell, const Interval& forbidden);
-
-  int width_;
-  int height_;
-  double radius_;
-  std::vector<std::vector<Interval>> cells_;  // by cell index, sorted and disjoint
   std::vector<Interval> scratch_;
 };
 

@@ -21,10 +21,9 @@ SafeIntervalSpace::SafeIntervalSpace(const GridMap& map)
       lastState_(map.cellCount(), 0) {}
 
 void SafeIntervalSpace::reset(const MotionIndex& index, const ReservedDiscs& reserved,
-                              const SafeIntervalTable* table, double radius, double speed) {
+                              double radius, double speed) {
   index_ = &index;
   reserved_ = &reserved;
-  table_ = table && table->radius() == radius ? table : nullptr;
   radius_ = radius;
   speed_ = speed;
   ++run_;
@@ -40,11 +39,9 @@ std::pair<int, int> SafeIntervalSpace::intervalsOf(int cell) {
     const Vec2 p = centerOf(c);
     // A disc wider than a cell may touch the walls around its own cell even at rest.
     const bool usable = map_.free(c) && !reserved_->overlaps(p, p, radius_) &&
-                        (radius_ <= 0.5 || discLineOfSightFast(map_, p, p, radius_));
-    if (usable && table_) {
-      const std::vector<Interval>& safe = table_->at(cell);
-      intervals_.insert(intervals_.end(), safe.begin(), safe.end());
-    } else if (usable) {
+                        (radius_ <= 0.5 || discLineOfSight(map_, p, p, radius_, nullptr));
+    // The index keeps the intervals at cell centres for every agent of the first radius asked.
+    if (usable) {
       queries_.appendSafeIntervals(*index_, p, radius_, from_, intervals_);
     }
     cellOfState_.resize(intervals_.size(), cell);
@@ -57,7 +54,7 @@ bool SafeIntervalSpace::moveClear(int from, int to, bool cardinal) const {
   const Vec2 a = centerOf(map_.cellAt(from)), b = centerOf(map_.cellAt(to));
   // A disc of radius <= 0.5 moving between the centres of two free 4-neighbours stays inside
   // their two squares.
-  if ((!cardinal || radius_ > 0.5) && !discLineOfSightFast(map_, a, b, radius_)) return false;
+  if ((!cardinal || radius_ > 0.5) && !discLineOfSight(map_, a, b, radius_, nullptr)) return false;
   // Nor can it reach a reserved disc at another cell centre when the two radii sum to at most 1.
   if (cardinal && radius_ + reserved_->maxRadius() <= 1.0) return true;
   return !reserved_->overlaps(a, b, radius_);

@@ -26,9 +26,7 @@ class SafeIntervalSpace {
 
   // Starts a new agent against `index` (higher-priority trajectories) and `reserved` (start
   // discs of the agents not yet planned); both must outlive the agent's search.
-  // `table` (may be null) holds the same index's safe intervals when its radius is the agent's.
-  void reset(const MotionIndex& index, const ReservedDiscs& reserved,
-             const SafeIntervalTable* table, double radius, double speed);
+  void reset(const MotionIndex& index, const ReservedDiscs& reserved, double radius, double speed);
 
   // Safe intervals start at this time (0 unless set; lifelong planning starts later).
   void setStartTime(double t) { from_ = t; }
@@ -54,7 +52,6 @@ class SafeIntervalSpace {
   const GridMap& map_;
   const MotionIndex* index_ = nullptr;
   const ReservedDiscs* reserved_ = nullptr;
-  const SafeIntervalTable* table_ = nullptr;
   double radius_ = 0.0;
   double speed_ = 1.0;
   double from_ = 0.0;
