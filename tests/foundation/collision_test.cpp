@@ -282,8 +282,9 @@ TEST(CellWalk, VisitsEveryCellNearTheSegmentOnceAndTellsItsPart) {
         if (x < box.x0 || x > box.x1 || y < box.y0 || y > box.y1) continue;
         if (segmentCellDistance(a, b, {x, y}) >= r - 1e-9) continue;
         ++near;
-        EXPECT_EQ(plain[{x, y}], 1) << "trial " << trial << " cell " << x << "," << y;
-        EXPECT_EQ(parts[{x, y}], 1) << "trial " << trial << " cell " << x << "," << y;
+        const std::pair<int, int> cell{x, y};
+        EXPECT_EQ(plain[cell], 1) << "trial " << trial << " cell " << x << "," << y;
+        EXPECT_EQ(parts[cell], 1) << "trial " << trial << " cell " << x << "," << y;
       }
     }
     for (const auto& [cell, count] : parts) {
@@ -316,8 +317,11 @@ TEST(CellWalk, LineOfSightAgreesWithEveryCellOfTheMap) {
     const bool clear = deepest <= kPlanningTolerance;
     EXPECT_EQ(discLineOfSight(map, a, b, r, nullptr), clear) << "trial " << trial;
     const WallPenetration w = wallPenetration(map, a, b, r, nullptr);
-    if (deepest > 0.0) EXPECT_DOUBLE_EQ(w.depth, deepest) << "trial " << trial;
-    if (deepest <= 0.0) EXPECT_LE(w.depth, 0.0) << "trial " << trial;
+    if (deepest > 0.0) {
+      EXPECT_DOUBLE_EQ(w.depth, deepest) << "trial " << trial;
+    } else {
+      EXPECT_LE(w.depth, 0.0) << "trial " << trial;
+    }
     blocked += clear ? 0 : 1;
   }
   // Both answers occur often enough for the comparison to mean something.

@@ -240,17 +240,21 @@ TEST(Repair, AnyAnglePathsAreShorterOnTheWarehouse) {
 TEST(Repair, SameInputSameOutput) {
   const GridMap map = loadMovingAiMap(testing::scenarioDir() / "empty-64-64.map");
   const Scenario s = generateWellFormed(map, "e", 80, 9, Layout::kRandom);
-  auto text = [&](const char* algo) {
-    Plan p = testing::runAlgo(algo, s, {{"order", "random"}}, 5).plan;
+  auto text = [&](const char* algo, const char* threads = "1") {
+    Plan p = testing::runAlgo(algo, s, {{"order", "random"}, {"threads", threads}}, 5).plan;
     p.stats.set("runtime", 0.0);
     p.stats.set("search_time", 0.0);
     p.stats.set("repair_time", 0.0);
+    p.stats.set("threads", 0.0);  // the parameter is recorded; the plan must not depend on it
     std::ostringstream out;
     writePlanYaml(out, p);
     return out.str();
   };
   EXPECT_EQ(text("aa-repair"), text("aa-repair"));
   EXPECT_EQ(text("c-repair"), text("c-repair"));
+  // The egocentric searches on three threads give the plan of one.
+  EXPECT_EQ(text("aa-repair", "3"), text("aa-repair"));
+  EXPECT_EQ(text("c-repair", "3"), text("c-repair"));
 }
 
 TEST(Repair, NotWellFormedFailsCleanlyNamingTheAgent) {

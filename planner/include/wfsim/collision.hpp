@@ -82,50 +82,81 @@ bool callStops(F& f, A&&... args) {
 
 // The one walk of the cells near a segment, which line of sight, the walls' check and the motion
 // index share: calls f for every cell of `box` whose square, grown by r on each side, holds a
-// point of the segment a-b, column by column and each column by rising y. It visits O(length)
-// cells, not the segment's bounding box. An f(Cell, double lo, double hi) is also told the part
-// [lo, hi] of the segment (as fractions of it) within that grown square; an f(Cell) is called for
-// a few more cells near those (cheaper when the caller's own test decides anyway). An f that
-// returns bool stops the walk by returning true, and the walk then returns true.
+// point of the segment a-b. It visits O(length) cells, not the segment's bounding box. An
+// f(Cell, double lo, double hi) is called column by column, each column by rising y, and is told
+// the part [lo, hi] of the segment (as fractions of it) within that grown square. An f(Cell) is
+// called for those cells and a few more near them, in no promised order (cheaper, when the
+// caller's own test decides anyway). An f that returns bool stops the walk by returning true, and
+// the walk then returns true.
 template <class F>
 bool forEachCellAlong(const Vec2& a, const Vec2& b, double r, const CellBox& box, F&& f) {
   constexpr bool kWithParts = std::is_invocable_v<F, Cell, double, double>;
   const Vec2 d = b - a;
   const double reach = 0.5 + r;
-  // The fractions of the segment whose coordinate `axis` lies within reach of c.
-  auto near = [&](int axis, int c, double& lo, double& hi) {
-    if (std::abs(d[axis]) < 1e-12) {
-      lo = 0.0;
-      hi = std::abs(a[axis] - c) <= reach ? 1.0 : -1.0;
-      return;
-    }
-    double u = (c - reach - a[axis]) / d[axis], v = (c + reach - a[axis]) / d[axis];
-    if (u > v) std::swap(u, v);
-    lo = std::max(0.0, u);
-    hi = std::min(1.0, v);
+  // floor(v + 0.5) without a library call (std::floor is one on the baseline x86-64).
+  auto cellOf = [](double v) {
+    const double u = v + 0.5;
+    const int i = static_cast<int>(u);
+    return u < i ? i - 1 : i;
   };
-  auto cellOf = [](double v) { return static_cast<int>(std::floor(v + 0.5)); };
-  const int x0 = std::max(box.x0, cellOf(std::min(a.x(), b.x()) - r));
-  const int x1 = std::min(box.x1, cellOf(std::max(a.x(), b.x()) + r));
-  for (int x = x0; x <= x1; ++x) {
-    double xlo, xhi;
-    near(0, x, xlo, xhi);
-    if (xlo > xhi) continue;
-    const double ya = a.y() + xlo * d.y(), yb = a.y() + xhi * d.y();
-    const int y0 = std::max(box.y0, cellOf(std::min(ya, yb) - r));
-    const int y1 = std::min(box.y1, cellOf(std::max(ya, yb) + r));
-    for (int y = y0; y <= y1; ++y) {
-      if constexpr (kWithParts) {
+  if constexpr (!kWithParts) {
+    // The order is the caller's no concern: lines across the axis of lesser extent, so that
+    // there are fewer of them, and no division per line.
+    const int o = std::abs(d.x()) <= std::abs(d.y()) ? 0 : 1, in = 1 - o;
+    const int oLo = o == 0 ? box.x0 : box.y0, oHi = o == 0 ? box.x1 : box.y1;
+    const int iLo = o == 0 ? box.y0 : box.x0, iHi = o == 0 ? box.y1 : box.x1;
+    const bool flat = std::abs(d[o]) < 1e-12;
+    const double inv = flat ? 0.0 : 1.0 / d[o];
+    const int c0 = std::max(oLo, cellOf(std::min(a[o], b[o]) - r));
+    const int c1 = std::min(oHi, cellOf(std::max(a[o], b[o]) + r));
+    for (int c = c0; c <= c1; ++c) {
+      double s0 = 0.0, s1 = 1.0;
+      if (!flat) {
+        double u = (c - reach - a[o]) * inv, v = (c + reach - a[o]) * inv;
+        if (u > v) std::swap(u, v);
+        s0 = std::max(0.0, u);
+        s1 = std::min(1.0, v);
+        if (s0 > s1) continue;
+      }
+      const double p = a[in] + s0 * d[in], q = a[in] + s1 * d[in];
+      const int e0 = std::max(iLo, cellOf(std::min(p, q) - r));
+      const int e1 = std::min(iHi, cellOf(std::max(p, q) + r));
+      for (int e = e0; e <= e1; ++e) {
+        if (detail::callStops(f, o == 0 ? Cell{c, e} : Cell{e, c})) return true;
+      }
+    }
+    return false;
+  } else {
+    // The fractions of the segment whose coordinate `axis` lies within reach of c.
+    auto near = [&](int axis, int c, double& lo, double& hi) {
+      if (std::abs(d[axis]) < 1e-12) {
+        lo = 0.0;
+        hi = std::abs(a[axis] - c) <= reach ? 1.0 : -1.0;
+        return;
+      }
+      double u = (c - reach - a[axis]) / d[axis], v = (c + reach - a[axis]) / d[axis];
+      if (u > v) std::swap(u, v);
+      lo = std::max(0.0, u);
+      hi = std::min(1.0, v);
+    };
+    const int x0 = std::max(box.x0, cellOf(std::min(a.x(), b.x()) - r));
+    const int x1 = std::min(box.x1, cellOf(std::max(a.x(), b.x()) + r));
+    for (int x = x0; x <= x1; ++x) {
+      double xlo, xhi;
+      near(0, x, xlo, xhi);
+      if (xlo > xhi) continue;
+      const double ya = a.y() + xlo * d.y(), yb = a.y() + xhi * d.y();
+      const int y0 = std::max(box.y0, cellOf(std::min(ya, yb) - r));
+      const int y1 = std::min(box.y1, cellOf(std::max(ya, yb) + r));
+      for (int y = y0; y <= y1; ++y) {
         double ylo, yhi;
         near(1, y, ylo, yhi);
         const double lo = std::max(xlo, ylo), hi = std::min(xhi, yhi);
         if (lo <= hi && detail::callStops(f, Cell{x, y}, lo, hi)) return true;
-      } else {
-        if (detail::callStops(f, Cell{x, y})) return true;
       }
     }
+    return false;
   }
-  return false;
 }
 
 // Distance from the segment a-b to the unit square of cell c.

@@ -42,7 +42,7 @@ class GridSearch {
 
   const GridMap& map_;
   std::vector<NodeState> node_;
-  std::vector<OpenNode> open_;  // a binary heap, kept between calls
+  std::vector<OpenNode> open_;  // a 4-ary heap, kept between calls
   std::uint32_t run_ = 0;
 };
 

@@ -5,7 +5,6 @@
 #include <cstdio>
 
 #include "wfsim/collision.hpp"
-#include "wfsim/grid_search.hpp"
 
 namespace wfsim {
 

@@ -65,9 +65,16 @@ bool discLineOfSight(const GridMap& map, const Vec2& a, const Vec2& b, double r,
 bool discLineOfSightAmongDiscs(const GridMap& map, const Vec2& a, const Vec2& b, double r,
                                const std::vector<std::uint8_t>& occupied, double occupantRadius) {
   const double clearance = r + occupantRadius;
+  // Theta*'s inner loop: read the masks directly, one bounds test per cell.
+  const unsigned width = static_cast<unsigned>(map.width());
+  const unsigned height = static_cast<unsigned>(map.height());
+  const std::uint8_t* blocked = map.blockedMask().data();
+  const std::uint8_t* occ = occupied.data();
   return !forEachCellAlong(a, b, r + std::max(0.0, occupantRadius - 0.5), CellBox{}, [&](Cell c) {
-    if (map.blocked(c)) return r - segmentCellDistance(a, b, c) > kPlanningTolerance;
-    return occupied[map.index(c)] &&
+    const bool inside = static_cast<unsigned>(c.x) < width && static_cast<unsigned>(c.y) < height;
+    const std::size_t i = inside ? static_cast<std::size_t>(c.y) * width + c.x : 0;
+    if (!inside || blocked[i]) return r - segmentCellDistance(a, b, c) > kPlanningTolerance;
+    return occ[i] &&
            clearance - std::sqrt(pointSegmentDistance2(centerOf(c), a, b)) > kPlanningTolerance;
   });
 }

@@ -2,8 +2,10 @@
 // agent follows its egocentric path; only the waits along it are chosen, agent by agent.
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <sstream>
+#include <thread>
 
 #include "planners.hpp"
 #include "wait_adjust.hpp"
@@ -20,36 +22,54 @@ struct EgocentricPaths {
   std::string failure;                   // empty when every agent has a path
 };
 
-// Paths that ignore the other agents' motion but treat their starts and goals as blocked.
-EgocentricPaths egocentricPaths(const Scenario& s, bool anyAngle, const Deadline& deadline) {
-  EgocentricPaths out;
-  GridSearch search(s.map);
-  std::vector<std::uint8_t> mask = endpointMask(s, -1);
+// Paths that ignore the other agents' motion but treat their starts and goals as blocked. The
+// searches are independent, so `threads` run them side by side (agent i on thread i % threads),
+// each with its own search and mask: the paths are those of one thread.
+EgocentricPaths egocentricPaths(const Scenario& s, bool anyAngle, int threads,
+                                const Deadline& deadline) {
+  const std::size_t n = s.agents.size();
+  std::vector<std::vector<Cell>> paths(n);
+  std::vector<std::uint8_t> searched(n, 0);
   // The other agents rest at these endpoints as discs: a path may pass them touching.
   double occupantRadius = 0.0;
   for (const Agent& a : s.agents) occupantRadius = std::max(occupantRadius, a.radius);
-  for (std::size_t i = 0; i < s.agents.size(); ++i) {
-    const Agent& a = s.agents[i];
-    mask[s.map.index(a.start)] = 0;
-    mask[s.map.index(a.goal)] = 0;
-    std::vector<Cell> path =
-        anyAngle ? search.thetaStar(a.start, a.goal, a.radius, &mask, occupantRadius)
-                 : search.aStar(a.start, a.goal, &mask);
-    mask[s.map.index(a.start)] = 1;
-    mask[s.map.index(a.goal)] = 1;
-    if (path.empty()) {
-      const WellFormedReport wfi = checkWellFormed(s);
-      out.failure = "agent '" + a.name + "' has no path from " + toString(a.start) + " to " +
-                    toString(a.goal) + " that avoids the other agents' endpoints" +
-                    (wfi.wellFormed ? "" : " (not well-formed: " + wfi.problem + ")");
-      return out;
+  std::atomic<bool> stop{false};
+  auto work = [&](std::size_t first, std::size_t step) {
+    GridSearch search(s.map);
+    std::vector<std::uint8_t> mask = endpointMask(s, -1);
+    for (std::size_t i = first; i < n && !stop; i += step) {
+      const Agent& a = s.agents[i];
+      mask[s.map.index(a.start)] = 0;
+      mask[s.map.index(a.goal)] = 0;
+      paths[i] = anyAngle ? search.thetaStar(a.start, a.goal, a.radius, &mask, occupantRadius)
+                          : search.aStar(a.start, a.goal, &mask);
+      mask[s.map.index(a.start)] = 1;
+      mask[s.map.index(a.goal)] = 1;
+      searched[i] = 1;
+      if (paths[i].empty() || deadline.passed()) stop = true;
     }
-    out.paths.push_back(std::move(path));
-    if (deadline.passed()) {
-      out.failure = "time limit hit during the egocentric searches";
-      return out;
-    }
+  };
+  const std::size_t step = std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(n, 1));
+  {
+    std::vector<std::jthread> helpers;
+    for (std::size_t k = 1; k < step; ++k) helpers.emplace_back(work, k, step);
+    work(0, step);
   }
+  EgocentricPaths out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Agent& a = s.agents[i];
+    if (!searched[i] || !paths[i].empty()) continue;
+    const WellFormedReport wfi = checkWellFormed(s);
+    out.failure = "agent '" + a.name + "' has no path from " + toString(a.start) + " to " +
+                  toString(a.goal) + " that avoids the other agents' endpoints" +
+                  (wfi.wellFormed ? "" : " (not well-formed: " + wfi.problem + ")");
+    return out;
+  }
+  if (deadline.passed()) {  // which also left agents unsearched
+    out.failure = "time limit hit during the egocentric searches";
+    return out;
+  }
+  out.paths = std::move(paths);
   return out;
 }
 
@@ -288,8 +308,9 @@ class RepairPlanner : public Planner {
   explicit RepairPlanner(bool anyAngle) : anyAngle_(anyAngle) {}
   std::string name() const override { return anyAngle_ ? "aa-repair" : "c-repair"; }
   std::vector<ParamSpec> parameters() const override {
-    return {realParam("delta", 0.1, 0.0, kInfinity, "Wait increment (seconds)", true),
-            orderParam()};
+    return {realParam("delta", 0.1, 0.0, kInfinity, "Wait increment (seconds)", true), orderParam(),
+            integerParam("threads", 1, 1, 64,
+                         "Threads for the egocentric searches (the plan is the same for any)")};
   }
 
   PlannerResult solve(const Scenario& scenario, const ParamValues& params,
@@ -297,7 +318,8 @@ class RepairPlanner : public Planner {
     const std::vector<int> order =
         priorityOrder(scenario, params.choice<PriorityOrder>("order"), params.seed);
     const double delta = params.real("delta");
-    const EgocentricPaths ego = egocentricPaths(scenario, anyAngle_, deadline);
+    const EgocentricPaths ego =
+        egocentricPaths(scenario, anyAngle_, static_cast<int>(params.integer("threads")), deadline);
     const double searchTime = deadline.elapsed();
     if (!ego.failure.empty()) {
       return failure(deadline.passed() ? StatusKind::kTimeLimit : StatusKind::kFailed, ego.failure);
@@ -364,7 +386,7 @@ class NaivePlanner : public Planner {
                       const Deadline& deadline) override {
     const std::vector<int> order =
         priorityOrder(scenario, params.choice<PriorityOrder>("order"), params.seed);
-    const EgocentricPaths ego = egocentricPaths(scenario, false, deadline);
+    const EgocentricPaths ego = egocentricPaths(scenario, false, 1, deadline);
     if (!ego.failure.empty()) {
       return failure(deadline.passed() ? StatusKind::kTimeLimit : StatusKind::kFailed, ego.failure);
     }

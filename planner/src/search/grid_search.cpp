@@ -8,6 +8,49 @@
 
 namespace wfsim {
 
+namespace {
+
+// A 4-ary heap, the entry that `before` all others at the front: shallower than a binary heap, so
+// a pop touches fewer cache lines. No two entries of a search are equal (a cell is queued again
+// only with a smaller g), so the pops come in the one order of the entries, as from any heap.
+template <class T, class Before>
+void heapPush(std::vector<T>& heap, const T& x, Before before) {
+  std::size_t i = heap.size();
+  heap.push_back(x);
+  while (i > 0) {
+    const std::size_t up = (i - 1) / 4;
+    if (!before(x, heap[up])) break;
+    heap[i] = heap[up];
+    i = up;
+  }
+  heap[i] = x;
+}
+
+template <class T, class Before>
+T heapPop(std::vector<T>& heap, Before before) {
+  const T top = heap.front();
+  const T last = heap.back();
+  heap.pop_back();
+  const std::size_t n = heap.size();
+  if (n == 0) return top;
+  std::size_t i = 0;
+  for (;;) {
+    const std::size_t first = 4 * i + 1;
+    if (first >= n) break;
+    std::size_t best = first;
+    for (std::size_t k = first + 1; k < std::min(first + 4, n); ++k) {
+      if (before(heap[k], heap[best])) best = k;
+    }
+    if (!before(heap[best], last)) break;
+    heap[i] = heap[best];
+    i = best;
+  }
+  heap[i] = last;
+  return top;
+}
+
+}  // namespace
+
 GridSearch::GridSearch(const GridMap& map) : map_(map), node_(map.cellCount()) {}
 
 bool GridSearch::OpenNode::operator<(const OpenNode& o) const {
@@ -35,6 +78,17 @@ std::vector<Cell> GridSearch::thetaStar(Cell start, Cell goal, double radius,
   }
   const bool anyAngle = radius >= 0.0;
   const int width = map_.width();
+  // The cell of an index without an integer division (a multiplication, then at most one step).
+  const double perRow = 1.0 / width;
+  auto cellAt = [&](int i) {
+    int y = static_cast<int>(i * perRow);
+    if (y * width > i) {
+      --y;
+    } else if ((y + 1) * width <= i) {
+      ++y;
+    }
+    return Cell{i - y * width, y};
+  };
   const std::uint8_t* blockedMask = map_.blockedMask().data();
   const std::uint8_t* extra = extraBlocked ? extraBlocked->data() : nullptr;
   if (map_.blocked(start) || map_.blocked(goal)) return {};
@@ -66,23 +120,19 @@ std::vector<Cell> GridSearch::thetaStar(Cell start, Cell goal, double radius,
   };
   std::vector<OpenNode>& open = open_;
   open.clear();
-  auto push = [&](const OpenNode& n) {
-    open.push_back(n);
-    std::push_heap(open.begin(), open.end(), std::less<OpenNode>());
-  };
+  auto before = [](const OpenNode& x, const OpenNode& y) { return y < x; };
+  auto push = [&](const OpenNode& n) { heapPush(open, n, before); };
   touch(s);
   node_[s].g = 0.0;
   node_[s].parent = s;
   push({h(start), 0.0, 0.0, s});
   while (!open.empty()) {
-    std::pop_heap(open.begin(), open.end(), std::less<OpenNode>());
-    const OpenNode n = open.back();
-    open.pop_back();
+    const OpenNode n = heapPop(open, before);
     NodeState& cur = node_[n.cell];
     if (cur.closed || n.g > cur.g) continue;
-    const Cell c = map_.cellAt(n.cell);
+    const Cell c = cellAt(n.cell);
     if (anyAngle && cur.parent != n.cell) {
-      const Cell par = map_.cellAt(cur.parent);
+      const Cell par = cellAt(cur.parent);
       const bool adjacent = std::abs(par.x - c.x) + std::abs(par.y - c.y) == 1;
       const Vec2 from = centerOf(par);
       const bool sight =
@@ -111,7 +161,7 @@ std::vector<Cell> GridSearch::thetaStar(Cell start, Cell goal, double radius,
     // The parent a successor inherits, and its position, are the same for all four.
     const bool inherit = anyAngle && cur.parent != n.cell;
     const int par = inherit ? cur.parent : n.cell;
-    const Vec2 parP = centerOf(map_.cellAt(par));
+    const Vec2 parP = centerOf(inherit ? cellAt(par) : c);
     const double parG = node_[par].g;
     for (int k = 0; k < 4; ++k) {
       const Cell nb = discrete::neighbour(c, k);
