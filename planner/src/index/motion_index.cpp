@@ -71,7 +71,11 @@ void MotionIndex::add(int agent, const Trajectory& trajectory, double radius) {
       if (static_cast<int>(byAgent_.size()) <= agent) byAgent_.resize(agent + 1);
       byAgent_[agent].push_back(id);
     }
-    forEachCellOf(m, radius, [&](int c) { buckets_[c].push_back({m.t0, m.t1, id}); });
+    forEachCellOf(m, radius, [&](int c) {
+      std::vector<Filed>& bucket = buckets_[c];
+      if (bucket.empty()) bucket.reserve(8);  // skips the first reallocations of every bucket
+      bucket.push_back({m.t0, m.t1, id});
+    });
   }
 }
 

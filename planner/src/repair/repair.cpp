@@ -61,6 +61,7 @@ double moveDuration(const std::vector<Cell>& path, std::size_t k, double speed) 
 Trajectory timedTrajectory(const std::vector<Cell>& path, const std::vector<double>& arrive,
                            const std::vector<double>& depart) {
   Trajectory tr;
+  tr.points.reserve(2 * path.size());
   for (std::size_t k = 0; k < path.size(); ++k) {
     tr.points.push_back({arrive[k], centerOf(path[k])});
     if (k + 1 < path.size() && depart[k] > arrive[k])
@@ -71,12 +72,14 @@ Trajectory timedTrajectory(const std::vector<Cell>& path, const std::vector<doub
 
 constexpr double kTimeEps = 1e-9;
 
-// The index of the safe interval holding t, or -1.
+// The index of the safe interval holding t, or -1. The intervals are sorted and disjoint, so the
+// first whose end reaches t is the only one that can hold it.
 int intervalHolding(const std::vector<Interval>& safe, double t) {
-  for (std::size_t i = 0; i < safe.size(); ++i) {
-    if (t >= safe[i].lo - kTimeEps && t <= safe[i].hi + kTimeEps) return static_cast<int>(i);
-  }
-  return -1;
+  const auto it = std::lower_bound(safe.begin(), safe.end(), t, [](const Interval& iv, double x) {
+    return iv.hi + kTimeEps < x;
+  });
+  if (it == safe.end() || t < it->lo - kTimeEps) return -1;
+  return static_cast<int>(it - safe.begin());
 }
 
 struct RepairCounts {
@@ -89,22 +92,33 @@ struct RepairCounts {
 // Prioritized wait adjustment of one agent's path against the fixed trajectories in `index`.
 class WaitAdjuster {
  public:
-  // The agent stands at path[0] from time `start` (0 for a one-shot plan) on.
+  // The agent stands at path[0] from time `start` (0 for a one-shot plan) on. One adjuster serves
+  // every agent of a plan in turn, so that its buffers are allocated once.
   WaitAdjuster(const MotionIndex& index, double delta, double horizon, double start = 0.0)
       : index_(index), delta_(delta), horizon_(horizon), start_(start) {}
+
+  // No move can be blocked past the time the fixed agents have all come to rest.
+  void setHorizon(double horizon) { horizon_ = horizon; }
 
   // Returns false with `failure` set when no timing exists (never on a well-formed instance).
   bool adjust(const Agent& agent, const std::vector<Cell>& path, Trajectory& out,
               RepairCounts& counts, std::string& failure) {
     const std::size_t m = path.size() - 1;
-    std::vector<double> arrive(m + 1, start_), depart(m + 1, start_), minDepart(m + 1, start_);
-    std::vector<double> duration(m, 0.0);
+    std::vector<double>& arrive = arrive_;
+    std::vector<double>& depart = depart_;
+    std::vector<double>& minDepart = minDepart_;
+    std::vector<double>& duration = duration_;
+    arrive.assign(m + 1, start_);
+    depart.assign(m + 1, start_);
+    minDepart.assign(m + 1, start_);
+    duration.assign(m, 0.0);
     for (std::size_t k = 0; k < m; ++k) duration[k] = moveDuration(path, k, agent.speed);
-    safe_.assign(m + 1, {});
+    if (safe_.size() < m + 1) safe_.resize(m + 1);
     known_.assign(m + 1, 0);
     auto safeAt = [&](std::size_t k) -> const std::vector<Interval>& {
       if (!known_[k]) {
-        safe_[k] = safeIntervals(index_, centerOf(path[k]), agent.radius, start_);
+        safe_[k].clear();
+        appendSafeIntervals(index_, centerOf(path[k]), agent.radius, start_, safe_[k], &scratch_);
         known_[k] = 1;
       }
       return safe_[k];
@@ -155,8 +169,9 @@ class WaitAdjuster {
                           agent.radius)) {
         // Jump to the first free departure, then round up to the delta grid; the result is the
         // same as stepping by delta, without testing every step.
-        const auto freeAt = earliestDeparture(index_, centerOf(path[k]), centerOf(path[k + 1]),
-                                              duration[k], agent.radius, leave, horizon_);
+        const auto freeAt =
+            earliestDeparture(index_, centerOf(path[k]), centerOf(path[k + 1]), duration[k],
+                              agent.radius, leave, horizon_, &scratch_);
         if (!freeAt) {
           failure = "agent '" + agent.name + "': the move " + toString(path[k]) + " -> " +
                     toString(path[k + 1]) + " is blocked forever";
@@ -279,8 +294,11 @@ class WaitAdjuster {
   double delta_;
   double horizon_;
   double start_;
+  // Per path cell: the times and the safe intervals (computed when first needed); reused.
+  std::vector<double> arrive_, depart_, minDepart_, duration_;
   std::vector<std::vector<Interval>> safe_;
   std::vector<std::uint8_t> known_;
+  std::vector<Interval> scratch_;  // the index queries' buffer
 };
 
 class RepairPlanner : public Planner {
@@ -306,6 +324,7 @@ class RepairPlanner : public Planner {
     Plan plan;
     plan.schedule.resize(scenario.agents.size());
     RepairCounts total;
+    WaitAdjuster adjuster(index, delta, 0.0);
     double lastMotion = 0.0;
     double pathLengthSum = 0.0;
     for (int i : order) {
@@ -317,8 +336,7 @@ class RepairPlanner : public Planner {
       if (path.size() == 1) {
         tr.points.push_back({0.0, centerOf(path[0])});
       } else {
-        // No move can be blocked past the time the fixed agents have all come to rest.
-        WaitAdjuster adjuster(index, delta, lastMotion + 1.0);
+        adjuster.setHorizon(lastMotion + 1.0);
         if (!adjuster.adjust(agent, path, tr, counts, failure)) {
           return wfsim::failure(StatusKind::kFailed, failure);
         }
