@@ -2,12 +2,14 @@
 
 #include <sstream>
 
+#include "../../planner/src/repair/wait_adjust.hpp"
 #include "oracle.hpp"
 #include "run_planner.hpp"
 #include "test_util.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/grid_search.hpp"
 #include "wfsim/lower_bounds.hpp"
+#include "wfsim/motion_index.hpp"
 #include "wfsim/planner.hpp"
 #include "wfsim/rng.hpp"
 #include "wfsim/validator.hpp"
@@ -154,6 +156,39 @@ TEST(Repair, CrowdedInstancesWaitNoMoreThanBefore) {
     EXPECT_LT(o.worstDepth, 1e-4) << what << ": " << o.where;
     EXPECT_LT(plan.stats.number("flowtime"), c.before) << what << ": waits no less than before";
   }
+}
+
+// The planner times all agents with one wait adjuster, whose buffers (times, safe intervals) carry
+// over from agent to agent; timing each agent afresh against the same fixed trajectories gives the
+// same trajectories, to the last digit.
+TEST(Repair, OneAdjusterForAllAgentsTimesLikeAFreshOne) {
+  const Scenario s = generateWellFormed(crowdedMap("shelves18"), "", 30, 9, Layout::kRandom);
+  const Plan plan = testing::runAlgo("c-repair", s).plan;
+  ASSERT_TRUE(solved(plan));
+  GridSearch search(s.map);
+  MotionIndex index(s.map.width(), s.map.height());
+  double lastMotion = 0.0;
+  long long waited = 0;
+  for (std::size_t i = 0; i < s.agents.size(); ++i) {  // fifo order
+    const Agent& a = s.agents[i];
+    const std::vector<std::uint8_t> mask = endpointMask(s, static_cast<int>(i));
+    const std::vector<Cell> path = search.aStar(a.start, a.goal, &mask);
+    ASSERT_FALSE(path.empty()) << a.name;
+    Trajectory tr;
+    std::string failure;
+    ASSERT_TRUE(waitAdjustPath(index, a, path, 0.0, 0.1, lastMotion + 1.0, tr, failure)) << failure;
+    tr.simplify();
+    const std::vector<Waypoint>& want = plan.schedule[i].trajectory.points;
+    ASSERT_EQ(tr.points.size(), want.size()) << a.name;
+    for (std::size_t k = 0; k < want.size(); ++k) {
+      EXPECT_EQ(tr.points[k].t, want[k].t) << a.name << " waypoint " << k;
+      EXPECT_EQ(tr.points[k].p, want[k].p) << a.name << " waypoint " << k;
+    }
+    waited += plan.schedule[i].stats.number("wait_adjustments") > 0;
+    lastMotion = std::max(lastMotion, tr.endTime());
+    index.add(static_cast<int>(i), tr, a.radius);
+  }
+  EXPECT_GE(waited, 5) << "too few agents wait for the test to mean anything";
 }
 
 // A (4-connected) waits for B at the cell before the crossing; the wait belongs at A's start, where
