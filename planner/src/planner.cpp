@@ -107,6 +107,10 @@ double Deadline::elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
+double Deadline::remaining() const {
+  return seconds_ - elapsed();
+}
+
 std::string Deadline::reachedMessage() const {
   std::ostringstream msg;
   msg << "time limit of " << elapsed() << " s reached";

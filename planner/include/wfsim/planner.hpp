@@ -94,6 +94,8 @@ class Deadline {
   explicit Deadline(double seconds);
   bool passed() const;
   double elapsed() const;
+  // Seconds left (negative once passed, kInfinity for none).
+  double remaining() const;
   // "time limit of X s reached", X the time taken: the one message of a search stopped by it.
   std::string reachedMessage() const;
 

@@ -24,13 +24,48 @@ namespace {
 using lacam::Config;
 using lacam::kNone;
 
+// The declared parameters' values (defaults: lacam3's).
 struct Settings {
-  int pibtRuns = 10;        // PIBT runs per successor, the best one kept (lacam3: 10)
-  bool swap = true;         // PIBT's swap operation
-  bool scatter = true;      // scatter hints
-  int scatterMargin = 10;   // steps a scatter path may exceed the shortest one
-  double restartP = 0.001;  // chance of going back to the start on a known configuration (lacam3)
+  int pibtRuns = 10;            // PIBT runs per successor, the best one kept
+  bool swap = true;             // PIBT's swap operation
+  bool scatter = true;          // scatter hints
+  int scatterMargin = 10;       // steps a scatter path may exceed the shortest one
+  double scatterTimeLimit = 0;  // seconds scatter may take at most; 0: no cap of its own
+  double restartP = 0.001;      // chance of going back to the start on a known configuration
 };
+
+enum class Switch { kOn, kOff };
+
+std::vector<ParamSpec> lacamParameters() {
+  return {
+      integerParam(
+          "pibt_runs", 10, 1, 1000,
+          "PIBT runs per successor, the one closest to the goals kept (lacam3 --pibt-num)"),
+      choiceParam("swap", {"on", "off"}, 0, "PIBT's swap operation (lacam3 --no-swap)"),
+      choiceParam(
+          "scatter", {"on", "off"}, 0,
+          "Scatter hints: paths spread over the map that PIBT prefers (lacam3 --no-scatter)"),
+      integerParam("scatter_margin", 10, 0, 100000,
+                   "Steps a scatter path may exceed the agent's shortest one (lacam3 "
+                   "--scatter-margin)"),
+      realParam("scatter_time_limit", 0, 0, 1e9,
+                "Seconds the scatter hints may take; 0: no cap but half the time left (lacam3)"),
+      realParam("restart_probability", 0.001, 0, 1,
+                "Chance of going back to the start configuration on reaching a known one (lacam3 "
+                "--random-insert-prob1)"),
+  };
+}
+
+Settings settingsOf(const ParamValues& params) {
+  Settings s;
+  s.pibtRuns = static_cast<int>(params.integer("pibt_runs"));
+  s.swap = params.choice<Switch>("swap") == Switch::kOn;
+  s.scatter = params.choice<Switch>("scatter") == Switch::kOn;
+  s.scatterMargin = static_cast<int>(params.integer("scatter_margin"));
+  s.scatterTimeLimit = params.real("scatter_time_limit");
+  s.restartP = params.real("restart_probability");
+  return s;
+}
 
 // A node of the low-level tree: agents who[k] are to go to where[k].
 struct Constraint {
@@ -72,12 +107,11 @@ struct Outcome {
 class Search {
  public:
   Search(const Scenario& scenario, const Settings& settings, std::uint64_t seed,
-         const Deadline& deadline, double timeLimit)
+         const Deadline& deadline)
       : scenario_(scenario),
         settings_(settings),
         seed_(seed),
         deadline_(deadline),
-        timeLimit_(timeLimit),
         graph_(scenario.map),
         n_(static_cast<int>(scenario.agents.size())),
         rng_(seed) {
@@ -104,16 +138,15 @@ class Search {
     if (settings_.scatter) {
       const double before = deadline_.elapsed();
       // As lacam3: scatter may take half of the time left.
-      const double left = std::max(0.0, (timeLimit_ - before) / 2.0);
+      double budget = std::max(0.0, deadline_.remaining() / 2.0);
+      if (settings_.scatterTimeLimit > 0) budget = std::min(budget, settings_.scatterTimeLimit);
       hints_ = lacam::scatter(graph_, *dist_, starts_, goals_, settings_.scatterMargin, seed_ + 3,
-                              deadline_, left);
+                              deadline_, budget);
       out.scatterTime = deadline_.elapsed() - before;
     }
-    for (int k = 0; k < settings_.pibtRuns; ++k) {
-      pibts_.push_back(std::make_unique<lacam::Pibt>(graph_, *dist_, goals_, degree_, seed_ + k,
-                                                     settings_.swap,
-                                                     settings_.scatter ? &hints_ : nullptr));
-    }
+    pibt_ =
+        std::make_unique<lacam::Pibt>(graph_, *dist_, goals_, degree_, seed_, settings_.pibtRuns,
+                                      settings_.swap, settings_.scatter ? &hints_ : nullptr);
     HighNode* init = create(starts_, nullptr);
     std::vector<HighNode*> open{init};  // its back is the front of lacam3's deque
     Config next(n_);
@@ -201,16 +234,18 @@ class Search {
   bool successor(const HighNode& h, const Constraint& c, Config& next) {
     long long best = -1;
     candidate_.resize(n_);
-    for (auto& pibt : pibts_) {
+    pibt_->load(h.config);
+    for (int run = 0; run < pibt_->runs(); ++run) {
       std::fill(candidate_.begin(), candidate_.end(), kNone);
       for (std::size_t k = 0; k < c.who.size(); ++k) candidate_[c.who[k]] = c.where[k];
-      if (!pibt->step(h.config, candidate_, h.order)) continue;
-      const long long f = edgeCost(h.config, candidate_) + heuristic(candidate_);
+      if (!pibt_->step(run, candidate_, h.order)) continue;
+      const long long f = edgeCost(h.config, candidate_) + pibt_->distanceSum(candidate_);
       if (best < 0 || f < best) {
         best = f;
         next = candidate_;
       }
     }
+    pibt_->unload();
     return best >= 0;
   }
 
@@ -218,12 +253,6 @@ class Search {
     long long cost = 0;
     for (int i = 0; i < n_; ++i) cost += (from[i] != goals_[i] || to[i] != goals_[i]) ? 1 : 0;
     return cost;
-  }
-
-  long long heuristic(const Config& c) const {
-    long long h = 0;
-    for (int i = 0; i < n_; ++i) h += dist_->builtRow(i)[c[i]];
-    return h;
   }
 
   static void link(HighNode* a, HighNode* b) {
@@ -285,7 +314,6 @@ class Search {
   Settings settings_;
   std::uint64_t seed_;
   const Deadline& deadline_;
-  double timeLimit_;
   discrete::GridGraph graph_;
   int n_;
   Rng rng_;
@@ -293,7 +321,7 @@ class Search {
   std::unique_ptr<discrete::DistanceTable> dist_;
   std::vector<int> degree_;
   lacam::Hints hints_;
-  std::vector<std::unique_ptr<lacam::Pibt>> pibts_;
+  std::unique_ptr<lacam::Pibt> pibt_;
   std::vector<std::unique_ptr<HighNode>> nodes_;
   std::unordered_map<const Config*, HighNode*, ConfigHash, ConfigEqual> explored_;
   Config candidate_;
@@ -304,14 +332,14 @@ class LacamPlanner : public Planner {
  public:
   std::string name() const override { return "lacam"; }
   double maxRadius() const override { return discrete::kMaxRadius; }
+  std::vector<ParamSpec> parameters() const override { return lacamParameters(); }
 
   PlannerResult solve(const Scenario& scenario, const ParamValues& params,
                       const Deadline& deadline) override {
     if (std::string problem = discrete::checkAgents(scenario, name()); !problem.empty()) {
       return failure(StatusKind::kNotApplicable, std::move(problem));
     }
-    const Settings settings;
-    Search search(scenario, settings, params.seed, deadline, kInfinity);
+    Search search(scenario, settingsOf(params), params.seed, deadline);
     const Outcome out = search.run();
     const auto setCounts = [&](Plan& plan) {
       plan.stats.set("high_level_nodes", out.highNodes);

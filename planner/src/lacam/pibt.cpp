@@ -6,22 +6,65 @@ namespace wfsim::lacam {
 
 Pibt::Pibt(const discrete::GridGraph& graph, const discrete::DistanceTable& dist,
            const std::vector<int>& goals, const std::vector<int>& degree, std::uint64_t seed,
-           bool swap, const Hints* hints)
+           int runs, bool swap, const Hints* hints)
     : graph_(graph),
       dist_(dist),
       goals_(goals),
       degree_(degree),
-      rng_(seed),
       swap_(swap),
       hints_(hints),
+      moves_(goals.size()),
       now_(graph.cells(), kNone),
       next_(graph.cells(), kNone),
-      candidates_(goals.size()) {}
+      candidates_(goals.size()) {
+  for (int k = 0; k < runs; ++k) rngs_.emplace_back(seed + k);
+}
 
-bool Pibt::step(const Config& from, Config& to, const std::vector<int>& order) {
+void Pibt::load(const Config& from) {
+  from_ = &from;
+  const int n = static_cast<int>(from.size());
+  for (int i = 0; i < n; ++i) {
+    const int v = from[i];
+    now_[v] = i;
+    Moves& m = moves_[i];
+    const std::vector<int>& d = dist_.builtRow(i);
+    m.count = 0;
+    for (int k = 0; k < 4; ++k) {
+      const int u = graph_.next(v, k);
+      if (u < 0) continue;
+      m.cell[m.count] = u;
+      m.dist[m.count++] = d[u];
+    }
+    m.cell[m.count] = v;
+    m.dist[m.count++] = d[v];
+    m.hint = kNone;
+    if (hints_) {
+      const auto& h = (*hints_)[i];
+      if (auto it = h.find(v); it != h.end()) m.hint = it->second;
+    }
+  }
+}
+
+void Pibt::unload() {
+  for (int v : *from_) now_[v] = kNone;
+  from_ = nullptr;
+}
+
+long long Pibt::distanceSum(const Config& to) const {
+  long long sum = 0;
+  for (std::size_t i = 0; i < to.size(); ++i) {
+    const Moves& m = moves_[i];
+    int k = 0;
+    while (m.cell[k] != to[i]) ++k;
+    sum += m.dist[k];
+  }
+  return sum;
+}
+
+bool Pibt::step(int run, Config& to, const std::vector<int>& order) {
+  const Config& from = *from_;
   const int n = static_cast<int>(from.size());
   bool ok = true;
-  for (int i = 0; i < n; ++i) now_[from[i]] = i;
   // The constraint tree's moves must not clash among themselves.
   for (int i = 0; i < n && ok; ++i) {
     if (to[i] == kNone) continue;
@@ -32,44 +75,36 @@ bool Pibt::step(const Config& from, Config& to, const std::vector<int>& order) {
       next_[to[i]] = i;
     }
   }
+  Rng& rng = rngs_[run];
   for (std::size_t k = 0; k < order.size() && ok; ++k) {
     const int i = order[k];
-    if (to[i] == kNone && !plan(i, from, to)) ok = false;
+    if (to[i] == kNone && !plan(i, rng, to)) ok = false;
   }
   for (int i = 0; i < n; ++i) {
-    now_[from[i]] = kNone;
     if (to[i] != kNone) next_[to[i]] = kNone;
   }
   return ok;
 }
 
-bool Pibt::plan(int i, const Config& from, Config& to) {
+bool Pibt::plan(int i, Rng& rng, Config& to) {
+  const Config& from = *from_;
   const int v = from[i];
+  const Moves& m = moves_[i];
   std::array<int, 5>& c = candidates_[i];
-  int count = 0;
-  for (int d = 0; d < 4; ++d) {
-    const int u = graph_.next(v, d);
-    if (u >= 0) c[count++] = u;
-  }
-  c[count++] = v;
-  int hint = kNone;
-  if (hints_) {
-    const auto& h = (*hints_)[i];
-    if (auto it = h.find(v); it != h.end()) hint = it->second;
-  }
+  const int count = m.count;
   // By distance to the goal, ties broken at random, the hinted cell first; insertion sort.
-  const std::vector<int>& d = dist_.builtRow(i);
   double key[5];
   for (int k = 0; k < count; ++k) {
-    const double r = rng_.uniform();
-    key[k] = c[k] == hint ? -1.0 : d[c[k]] + r;
-    for (int m = k; m > 0 && key[m] < key[m - 1]; --m) {
-      std::swap(key[m], key[m - 1]);
-      std::swap(c[m], c[m - 1]);
+    const double r = rng.uniform();
+    c[k] = m.cell[k];
+    key[k] = c[k] == m.hint ? -1.0 : m.dist[k] + r;
+    for (int q = k; q > 0 && key[q] < key[q - 1]; --q) {
+      std::swap(key[q], key[q - 1]);
+      std::swap(c[q], c[q - 1]);
     }
   }
   // A partner to pull along: then the agent takes its worst cell first, making room.
-  const int partner = swap_ ? swapPartner(i, from, to) : kNone;
+  const int partner = swap_ ? swapPartner(i, to) : kNone;
   if (partner != kNone) std::reverse(c.begin(), c.begin() + count);
   for (int k = 0; k < count; ++k) {
     const int u = c[k];
@@ -78,7 +113,7 @@ bool Pibt::plan(int i, const Config& from, Config& to) {
     if (j != kNone && to[j] == v) continue;  // a swap
     next_[u] = i;
     to[i] = u;
-    if (j != kNone && u != v && to[j] == kNone && !plan(j, from, to)) continue;
+    if (j != kNone && u != v && to[j] == kNone && !plan(j, rng, to)) continue;
     if (k == 0 && partner != kNone && to[partner] == kNone && next_[v] == kNone) {
       next_[v] = partner;
       to[partner] = v;
@@ -106,7 +141,8 @@ int Pibt::onlyWayOn(int v, int from, int& count) const {
   return way;
 }
 
-int Pibt::swapPartner(int i, const Config& from, const Config& to) const {
+int Pibt::swapPartner(int i, const Config& to) const {
+  const Config& from = *from_;
   const int best = candidates_[i][0];
   const int j = now_[best];
   if (j != kNone && j != i && to[j] == kNone && swapRequired(i, j, from[i], from[j]) &&

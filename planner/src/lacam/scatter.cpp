@@ -3,22 +3,22 @@
 #include <algorithm>
 #include <climits>
 #include <numeric>
-#include <queue>
 #include <tuple>
 
 namespace wfsim::lacam {
 
 namespace {
 
-// Who is where when, over the agents' current paths: visits by (cell, t) counted in a dense
-// table (paths are bounded, so is t), each path's rest at its goal, and collisions counted as
-// lacam3 counts them.
+// Who is where when, over the agents' current paths: the visits (t, agent) of each cell, a bit a
+// (cell, t) that anyone visits (paths are bounded, so is t), each path's rest at its goal, and
+// collisions counted as lacam3 counts them. The bits are a 16th of a dense table of counts and
+// answer most queries, which find nobody, from cache; a count scans the cell's few visits.
 class CollisionTable {
  public:
   CollisionTable(int cells, int horizon, const std::vector<std::vector<int>>& paths)
       : paths_(paths),
         horizon_(horizon),
-        count_(static_cast<std::size_t>(cells) * horizon, 0),
+        bits_((static_cast<std::size_t>(cells) * horizon + 63) / 64, 0),
         visits_(cells),
         restFrom_(cells, INT_MAX) {}
 
@@ -26,7 +26,7 @@ class CollisionTable {
   // reverse move, agents resting at `to`.
   int cost(int from, int to, int t) const {
     int n = count(to, t + 1) + (restFrom_[to] < t + 1 ? 1 : 0);
-    if (from != to && count(to, t) > 0 && count(from, t + 1) > 0) {
+    if (from != to && visited(to, t) && visited(from, t + 1)) {
       for (const auto& [time, j] : visits_[to]) {
         const std::vector<int>& p = paths_[j];
         if (time == t && static_cast<int>(p.size()) > t + 1 && p[t + 1] == from) ++n;
@@ -40,8 +40,16 @@ class CollisionTable {
   long long collisions() const { return collisions_; }
 
  private:
+  std::size_t bit(int cell, int t) const { return static_cast<std::size_t>(cell) * horizon_ + t; }
+  bool visited(int cell, int t) const {
+    const std::size_t b = bit(cell, t);
+    return t < horizon_ && ((bits_[b >> 6] >> (b & 63)) & 1);
+  }
   int count(int cell, int t) const {
-    return t < horizon_ ? count_[static_cast<std::size_t>(cell) * horizon_ + t] : 0;
+    if (!visited(cell, t)) return 0;
+    int n = 0;
+    for (const auto& visit : visits_[cell]) n += visit.first == t ? 1 : 0;
+    return n;
   }
 
   void apply(int agent, bool add) {
@@ -50,17 +58,19 @@ class CollisionTable {
     const int T = static_cast<int>(path.size()) - 1;
     for (int t = 0; t <= T; ++t) {
       const int v = path[t];
-      std::uint16_t& c = count_[static_cast<std::size_t>(v) * horizon_ + t];
       auto& here = visits_[v];
+      const std::size_t b = bit(v, t);
       if (add) {
         if (t > 0) collisions_ += cost(path[t - 1], v, t - 1);
-        ++c;
         here.emplace_back(t, agent);
+        bits_[b >> 6] |= std::uint64_t{1} << (b & 63);
       } else {
-        --c;
         const auto it = std::find(here.begin(), here.end(), std::pair{t, agent});
         *it = here.back();
         here.pop_back();
+        if (std::none_of(here.begin(), here.end(), [&](const auto& x) { return x.first == t; })) {
+          bits_[b >> 6] &= ~(std::uint64_t{1} << (b & 63));
+        }
         if (t > 0) collisions_ -= cost(path[t - 1], v, t - 1);
       }
     }
@@ -71,7 +81,7 @@ class CollisionTable {
 
   const std::vector<std::vector<int>>& paths_;
   int horizon_;  // every path is shorter
-  std::vector<std::uint16_t> count_;
+  std::vector<std::uint64_t> bits_;
   std::vector<std::vector<std::pair<int, int>>> visits_;  // (t, agent) by cell
   std::vector<int> restFrom_;  // goals are distinct: one resting agent a cell at most
   long long collisions_ = 0;
@@ -83,8 +93,6 @@ Hints scatter(const discrete::GridGraph& graph, const discrete::DistanceTable& d
               const std::vector<int>& starts, const std::vector<int>& goals, int margin,
               std::uint64_t seed, const Deadline& deadline, double seconds) {
   const int n = static_cast<int>(starts.size());
-  // The visit counts are 16-bit.
-  if (n > 65535) return Hints(n);
   const double stopAt = deadline.elapsed() + seconds;
   const auto expired = [&] { return deadline.elapsed() > stopAt || deadline.passed(); };
   std::vector<std::vector<int>> paths(n), kept;
@@ -95,7 +103,8 @@ Hints scatter(const discrete::GridGraph& graph, const discrete::DistanceTable& d
   std::vector<int> used;
   // Open nodes: collisions, f, cell, g, parent; the smallest first.
   using Node = std::tuple<int, int, int, int, int>;
-  std::priority_queue<Node, std::vector<Node>, std::greater<Node>> open;
+  std::vector<Node> open;  // a heap, its buffer kept between searches
+  const std::greater<Node> later;
   Rng rng(seed);
   std::vector<int> order(n);
   long long last = 0;
@@ -108,13 +117,14 @@ Hints scatter(const discrete::GridGraph& graph, const discrete::DistanceTable& d
       const std::vector<int>& d = dist.builtRow(i);
       const int bound = d[starts[i]] + margin;
       table.remove(i);
-      open = {};
-      open.emplace(0, d[starts[i]], starts[i], 0, starts[i]);
+      open.clear();
+      open.emplace_back(0, d[starts[i]], starts[i], 0, starts[i]);
       bool found = false;
       // A* over cells (not time), collisions first, within the bound; the start is not revisited.
       while (!open.empty()) {
-        const auto [c, f, v, g, from] = open.top();
-        open.pop();
+        std::pop_heap(open.begin(), open.end(), later);
+        const auto [c, f, v, g, from] = open.back();
+        open.pop_back();
         if (parent[v] != kNone) continue;
         parent[v] = from;
         used.push_back(v);
@@ -125,7 +135,8 @@ Hints scatter(const discrete::GridGraph& graph, const discrete::DistanceTable& d
         for (int k = 0; k < 4; ++k) {
           const int u = graph.next(v, k);
           if (u < 0 || u == starts[i] || parent[u] != kNone || g + 1 + d[u] > bound) continue;
-          open.emplace(c + table.cost(v, u, g), g + 1 + d[u], u, g + 1, v);
+          open.emplace_back(c + table.cost(v, u, g), g + 1 + d[u], u, g + 1, v);
+          std::push_heap(open.begin(), open.end(), later);
         }
       }
       if (found) {
