@@ -35,6 +35,29 @@ TEST(Lacam, ValidOnRandomWellFormedInstancesAndDeterministic) {
   EXPECT_GT(planned, 6);
 }
 
+// Every declared switch away from its default still gives valid plans, the same for a seed.
+TEST(Lacam, ParametersKeepThePlansValid) {
+  const std::vector<std::pair<std::string, std::string>> settings = {
+      {"scatter", "off"},           {"swap", "off"},
+      {"pibt_runs", "1"},           {"scatter_margin", "0"},
+      {"restart_probability", "1"}, {"scatter_time_limit", "1e-9"}};
+  Rng rng(11);
+  const GridMap map = testing::randomMap(rng, 14, 10, 0.15);
+  const Scenario s = generateWellFormed(map, "", 14, 5, Layout::kRandom);
+  auto planner = makePlanner("lacam");
+  for (const auto& [key, value] : settings) {
+    ParamValues params = defaultParams("lacam");
+    params.set(key, value);
+    const Evaluation e = runPlanner(*planner, s, params, 30.0);
+    ASSERT_TRUE(e.status.solved()) << key << "=" << value << ": " << e.status.message;
+    EXPECT_TRUE(validatePlan(s, e.plan).valid()) << key << "=" << value;
+    EXPECT_LE(testing::sampledCheck(s, e.plan).worstDepth, 1e-6) << key << "=" << value;
+    EXPECT_NE(e.plan.stats.find(key), nullptr) << key;  // recorded in the plan
+    const Evaluation again = runPlanner(*planner, s, params, 30.0);
+    EXPECT_EQ(e.plan.stats.number("flowtime"), again.plan.stats.number("flowtime"));
+  }
+}
+
 TEST(Lacam, StopsAtTheTimeLimit) {
   const Scenario s = generateWellFormed(GridMap(64, 64), "", 1000, 1, Layout::kRandom);
   const Evaluation e = runPlanner("lacam", s, 1e-3);
