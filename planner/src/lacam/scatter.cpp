@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <climits>
 #include <numeric>
-#include <tuple>
+#include <utility>
 
 namespace wfsim::lacam {
 
@@ -101,8 +101,13 @@ Hints scatter(const discrete::GridGraph& graph, const discrete::DistanceTable& d
   CollisionTable table(graph.cells(), horizon, paths);
   std::vector<int> parent(graph.cells(), kNone);
   std::vector<int> used;
-  // Open nodes: collisions, f, cell, g, parent; the smallest first.
-  using Node = std::tuple<int, int, int, int, int>;
+  // Open nodes ordered by collisions, f, cell, parent, the smallest first, packed in two words (g
+  // is f minus the cell's distance).
+  using Node = std::pair<std::uint64_t, std::uint64_t>;
+  const auto node = [](int c, int f, int v, int from) {
+    return Node{static_cast<std::uint64_t>(c) << 32 | static_cast<std::uint32_t>(f),
+                static_cast<std::uint64_t>(v) << 32 | static_cast<std::uint32_t>(from)};
+  };
   std::vector<Node> open;  // a heap, its buffer kept between searches
   const std::greater<Node> later;
   Rng rng(seed);
@@ -118,12 +123,15 @@ Hints scatter(const discrete::GridGraph& graph, const discrete::DistanceTable& d
       const int bound = d[starts[i]] + margin;
       table.remove(i);
       open.clear();
-      open.emplace_back(0, d[starts[i]], starts[i], 0, starts[i]);
+      open.push_back(node(0, d[starts[i]], starts[i], starts[i]));
       bool found = false;
       // A* over cells (not time), collisions first, within the bound; the start is not revisited.
       while (!open.empty()) {
         std::pop_heap(open.begin(), open.end(), later);
-        const auto [c, f, v, g, from] = open.back();
+        const int c = static_cast<int>(open.back().first >> 32);
+        const int v = static_cast<int>(open.back().second >> 32);
+        const int from = static_cast<int>(open.back().second & 0xffffffffU);
+        const int g = static_cast<int>(open.back().first & 0xffffffffU) - d[v];
         open.pop_back();
         if (parent[v] != kNone) continue;
         parent[v] = from;
@@ -135,7 +143,7 @@ Hints scatter(const discrete::GridGraph& graph, const discrete::DistanceTable& d
         for (int k = 0; k < 4; ++k) {
           const int u = graph.next(v, k);
           if (u < 0 || u == starts[i] || parent[u] != kNone || g + 1 + d[u] > bound) continue;
-          open.emplace_back(c + table.cost(v, u, g), g + 1 + d[u], u, g + 1, v);
+          open.push_back(node(c + table.cost(v, u, g), g + 1 + d[u], u, v));
           std::push_heap(open.begin(), open.end(), later);
         }
       }
