@@ -21,6 +21,7 @@
 #include "wfsim/render/frame_state.hpp"
 #include "wfsim/render/offscreen_context.hpp"
 #include "wfsim/render/style.hpp"
+#include "wfsim/render/task_state.hpp"
 
 namespace wfsim::render {
 namespace {
@@ -102,6 +103,7 @@ struct FrameRenderer::Impl {
   const Scenario& scenario;
   const Plan& plan;
   const sim::SimResult* contacts;
+  const std::vector<TaskRecord>* taskLog = nullptr;  // a lifelong run's, when drawn
   ViewOptions options;
   // Declared before every GL object, so the context outlives them.
   std::unique_ptr<OffscreenContext> context;
@@ -137,6 +139,8 @@ struct FrameRenderer::Impl {
   int width() const { return context->width(); }
   int height() const { return context->height(); }
   bool following() const { return options.follow >= 0; }
+  // The frame state at time t, with the tasks when a task log is set.
+  FrameState stateAt(double t) const;
 
   void setUpGl() const {
     glViewport(0, 0, width(), height());
@@ -182,8 +186,10 @@ struct FrameRenderer::Impl {
   // The legend in the bottom band: what each mark means.
   void drawLegend() {
     if (legendHeight <= 0) return;
-    // The items' width at scale 1: seven swatches, their gaps and 37 characters of words.
-    const int unit = 7 * (10 + 4 + 12) + 37 * font::kAdvance + 8;
+    // The items' width at scale 1: seven swatches, their gaps and 37 characters of words; a
+    // lifelong run's eight and 50.
+    const int unit = taskLog ? 8 * (10 + 4 + 12) + 50 * font::kAdvance + 8
+                             : 7 * (10 + 4 + 12) + 37 * font::kAdvance + 8;
     const int scale = hudScale > 1 && unit * hudScale > width() ? 1 : hudScale;
     const double y = height() - 0.5 * legendHeight;
     const double sw = 5.0 * scale;  // half a swatch
@@ -200,13 +206,18 @@ struct FrameRenderer::Impl {
       shapes.disc(Vec2(x + sw, y), sw - width, robotColor(0));
       shapes.ring(Vec2(x + sw, y), sw - width, sw + 0.5, c);
     };
-    square(kStartColor);
-    word("start");
-    square(kGoalColor);
-    word("goal");
-    square(kStartUsedColor);
-    shapes.rect(x + sw, y - sw, x + 2 * sw, y + sw, kGoalUsedColor);
-    word("used");
+    if (taskLog) {
+      square(kParkingColor);
+      word("parking");
+    } else {
+      square(kStartColor);
+      word("start");
+      square(kGoalColor);
+      word("goal");
+      square(kStartUsedColor);
+      shapes.rect(x + sw, y - sw, x + 2 * sw, y + sw, kGoalUsedColor);
+      word("used");
+    }
     shapes.line(Vec2(x, y), Vec2(x + 2 * sw, y), std::max(1.2, 0.8 * scale),
                 withAlpha(robotColor(0), 0.6));
     word("path ahead");
@@ -216,6 +227,15 @@ struct FrameRenderer::Impl {
     word("held");
     shapes.ring(Vec2(x + sw, y), sw - 1.5 * scale, sw + 0.5, kContactColor);
     word("contact");
+    if (taskLog) {
+      shapes.rect(x + 0.2 * sw, y - 0.8 * sw, x + 1.8 * sw, y + 0.8 * sw, kLoadColor);
+      word("pickup");
+      squareOutline(Vec2(x + sw, y), sw, std::max(1.5, 0.3 * sw), robotColor(0));
+      word("delivery");
+      ring(kOutlineColor, 0.0);
+      shapes.rect(x + 0.55 * sw, y - 0.45 * sw, x + 1.45 * sw, y + 0.45 * sw, kLoadColor);
+      word("loaded");
+    }
     shapes.draw();
     glyphs.draw(text->texture());
   }
@@ -248,6 +268,39 @@ struct FrameRenderer::Impl {
     shapes.draw();
     clipToMapArea(false);
     drawLegend();
+  }
+
+  // A square's outline: centre c, half side h, `w` wide inwards.
+  void squareOutline(const Vec2& c, double h, double w, Rgba color) {
+    shapes.rect(c.x() - h, c.y() - h, c.x() + h, c.y() - h + w, color);
+    shapes.rect(c.x() - h, c.y() + h - w, c.x() + h, c.y() + h, color);
+    shapes.rect(c.x() - h, c.y() - h + w, c.x() - h + w, c.y() + h - w, color);
+    shapes.rect(c.x() + h - w, c.y() - h + w, c.x() + h, c.y() + h - w, color);
+  }
+
+  // A lifelong run's waiting pickups (a load on the floor) and pending deliveries (the outline of
+  // where the load goes, in its robot's colour), under the robots.
+  void drawTaskMarkers(const FrameState& state) {
+    if (state.tasks.empty()) return;
+    const double s = view.scale;
+    const int n = static_cast<int>(colors.size());
+    shapes.clear();
+    for (const TaskMarker& m : state.tasks) {
+      if (!m.pickup) continue;
+      const Vec2 c = view.toPixel(centerOf(m.cell));
+      const double h = std::max(1.5, 0.3 * s);
+      shapes.rect(c.x() - h, c.y() - h, c.x() + h, c.y() + h, kLoadColor);
+      touch(c, h + 1.0);
+    }
+    for (const TaskMarker& m : state.tasks) {
+      if (m.pickup) continue;
+      const Vec2 c = view.toPixel(centerOf(m.cell));
+      const double h = std::max(2.0, 0.4 * s);
+      squareOutline(c, h, std::max(1.5, 0.12 * s),
+                    m.robot >= 0 && m.robot < n ? colors[m.robot] : kLoadColor);
+      touch(c, h + 1.0);
+    }
+    shapes.draw();
   }
 
   void cellRect(Cell c, Rgba color) {
@@ -304,17 +357,22 @@ struct FrameRenderer::Impl {
     const double s = view.scale;
     const int n = static_cast<int>(scenario.agents.size());
     shapes.clear();
+    // A lifelong robot's start is its goal, and it comes back to parking time and again: the
+    // parking endpoints are drawn instead.
+    if (taskLog) {
+      for (const Cell& c : scenario.parking) cellRect(c, kParkingColor);
+    }
     // Used ones first, so a pending start or goal is never hidden under a used one.
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < n && !taskLog; ++i) {
       if (t >= departure[i]) cellRect(scenario.agents[i].start, kStartUsedColor);
     }
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < n && !taskLog; ++i) {
       if (t >= trajectory(i).arrivalTime()) cellRect(scenario.agents[i].goal, kGoalUsedColor);
     }
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < n && !taskLog; ++i) {
       if (t < departure[i]) cellRect(scenario.agents[i].start, kStartColor);
     }
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < n && !taskLog; ++i) {
       if (t < trajectory(i).arrivalTime()) cellRect(scenario.agents[i].goal, kGoalColor);
     }
     shapes.draw();
@@ -382,6 +440,7 @@ struct FrameRenderer::Impl {
 
   void drawRobots(const FrameState& state) {
     clipToMapArea(true);
+    drawTaskMarkers(state);
     sprites.clear();
     shapes.clear();
     const double s = view.scale;
@@ -433,6 +492,11 @@ struct FrameRenderer::Impl {
         discs->disc(sprites, c, radius - rim, fill);
       } else {
         discs->disc(sprites, c, radius, fill);  // a few pixels across: colour only, no rim
+      }
+      if (r.carrying) {
+        // Its load on top, a square inside the disc.
+        const double h = std::max(1.0, 0.55 * (radius - rim));
+        shapes.rect(c.x() - h, c.y() - h, c.x() + h, c.y() + h, kLoadColor);
       }
       touch(c, std::max(outer, radius + ring) + 2.0);
     }
@@ -527,9 +591,15 @@ struct FrameRenderer::Impl {
         if (!state.robots[i].inContact && i != options.follow) place(i);
       }
     }
+    char done[64];
+    if (state.haveTasks) {
+      std::snprintf(done, sizeof done, "delivered %d/%d", state.delivered, state.taskCount);
+    } else {
+      std::snprintf(done, sizeof done, "finished %d/%zu", state.finished, state.robots.size());
+    }
     char line[256];
-    std::snprintf(line, sizeof line, "t = %.2f s   %s   finished %d/%zu   contacts %s", state.t,
-                  algorithm.c_str(), state.finished, state.robots.size(),
+    std::snprintf(line, sizeof line, "t = %.2f s   %s   %s   contacts %s", state.t,
+                  algorithm.c_str(), done,
                   state.haveContacts ? std::to_string(state.contactsSoFar).c_str() : "-");
     std::string status = line;
     if (following()) status += "   following " + scenario.agents[options.follow].name;
@@ -657,8 +727,28 @@ const ViewTransform& FrameRenderer::view() const {
   return impl_->view;
 }
 
+void FrameRenderer::setTaskLog(const std::vector<TaskRecord>& log) {
+  Impl& m = *impl_;
+  if (log.size() != m.scenario.tasks.size()) {
+    throw InputError("task log", "has " + std::to_string(log.size()) + " tasks, the scenario " +
+                                     std::to_string(m.scenario.tasks.size()));
+  }
+  m.taskLog = &log;
+  // The legend and the starts change: both layers are drawn anew.
+  m.context->makeCurrent();
+  m.mapLayer.reset();
+  m.bakeTime = std::numeric_limits<double>::quiet_NaN();
+  m.fullRedraw = true;
+}
+
+FrameState FrameRenderer::Impl::stateAt(double t) const {
+  FrameState state = frameStateAt(scenario, plan, contacts, t);
+  if (taskLog) addTaskState(state, scenario, *taskLog);
+  return state;
+}
+
 const std::uint8_t* FrameRenderer::render(double t) {
-  return render(frameStateAt(impl_->scenario, impl_->plan, impl_->contacts, t));
+  return render(impl_->stateAt(t));
 }
 
 const std::uint8_t* FrameRenderer::render(const FrameState& state) {
@@ -676,7 +766,7 @@ const std::uint8_t* FrameRenderer::render(const FrameState& state) {
 }
 
 Image FrameRenderer::renderImage(double t) {
-  return renderImage(frameStateAt(impl_->scenario, impl_->plan, impl_->contacts, t));
+  return renderImage(impl_->stateAt(t));
 }
 
 Image FrameRenderer::renderImage(const FrameState& state) {

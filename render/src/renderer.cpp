@@ -49,6 +49,7 @@ void renderStill(const Scenario& scenario, const Plan& plan, const sim::SimResul
                  double t, const RenderOptions& options, const std::filesystem::path& png) {
   if (!std::isfinite(t)) throw InputError("--at", "must be a finite time");
   FrameRenderer renderer(scenario, plan, contacts, options.width, options.height, options.view);
+  if (options.tasks) renderer.setTaskLog(*options.tasks);
   writePng(png, renderer.render(t), renderer.width(), renderer.height());
 }
 
@@ -65,6 +66,7 @@ RenderSummary renderVideo(const Scenario& scenario, const Plan& plan,
   const int height = folder ? options.height : options.height & ~1;
   const auto start = std::chrono::steady_clock::now();
   FrameRenderer renderer(scenario, plan, contacts, width, height, options.view);
+  if (options.tasks) renderer.setTaskLog(*options.tasks);
   std::unique_ptr<VideoEncoder> encoder;
   AsyncFrameWriter::Sink sink;
   if (folder) {

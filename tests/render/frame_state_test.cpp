@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "render_fixtures.hpp"
+#include "wfsim/errors.hpp"
+#include "wfsim/render/task_state.hpp"
 
 namespace wfsim::render {
 namespace {
@@ -23,6 +25,43 @@ TEST(FrameState, PositionsWaitingAndFinished) {
   EXPECT_EQ(frameStateAt(s, p, nullptr, 7.0).finished, 2);
   EXPECT_FALSE(at5.haveContacts);
   EXPECT_DOUBLE_EQ(planEndTime(p), 7.0);
+}
+
+// A pickup waits from its release until it is picked up, then its delivery is pending and its
+// robot carries it until it is delivered.
+TEST(FrameState, TasksWaitArePendingAndDelivered) {
+  const Scenario s = testing::lifelongScenario();
+  const Plan p = testing::lifelongPlan();
+  const std::vector<TaskRecord> log = testing::lifelongLog();
+  auto at = [&](double t) {
+    FrameState state = frameStateAt(s, p, nullptr, t);
+    addTaskState(state, s, log);
+    return state;
+  };
+  const FrameState before = at(0.25);
+  EXPECT_TRUE(before.haveTasks);
+  EXPECT_TRUE(before.tasks.empty());
+  EXPECT_EQ(before.taskCount, 2);
+  const FrameState waiting = at(1.0);
+  ASSERT_EQ(waiting.tasks.size(), 1u);
+  EXPECT_TRUE(waiting.tasks[0].pickup);
+  EXPECT_EQ(waiting.tasks[0].cell, (Cell{3, 4}));
+  EXPECT_FALSE(waiting.robots[0].carrying);
+  const FrameState carrying = at(5.0);  // task1 released at 4, never picked up
+  ASSERT_EQ(carrying.tasks.size(), 2u);
+  EXPECT_FALSE(carrying.tasks[0].pickup);
+  EXPECT_EQ(carrying.tasks[0].cell, (Cell{8, 4}));
+  EXPECT_EQ(carrying.tasks[0].robot, 0);
+  EXPECT_TRUE(carrying.tasks[1].pickup);
+  EXPECT_EQ(carrying.tasks[1].cell, (Cell{6, 1}));
+  EXPECT_TRUE(carrying.robots[0].carrying);
+  EXPECT_EQ(carrying.delivered, 0);
+  const FrameState done = at(7.0);
+  EXPECT_EQ(done.delivered, 1);
+  EXPECT_FALSE(done.robots[0].carrying);
+  EXPECT_EQ(done.tasks.size(), 1u);
+  FrameState state = frameStateAt(s, p, nullptr, 1.0);
+  EXPECT_THROW(addTaskState(state, s, std::vector<TaskRecord>(1)), InputError);
 }
 
 TEST(FrameState, WaitingIsARestBeforeArrival) {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "wfsim/lifelong.hpp"
 #include "wfsim/plan.hpp"
 #include "wfsim/scenario.hpp"
 
@@ -46,6 +47,33 @@ inline Plan straightLinePlan(const Scenario& s) {
     p.schedule.push_back(straight(a.name, {{0, from}, {(to - from).norm() / a.speed, to}}));
   }
   return p;
+}
+
+// A lifelong run on the small map: robot 0 parks at (1, 4); task0 is released at 0.5, picked up
+// at (3, 4) at t = 2 and delivered at (8, 4) at t = 7; task1 is released at 4 at (6, 1) and never
+// picked up.
+inline Scenario lifelongScenario() {
+  Scenario s = smallScenario();
+  s.agents.resize(1);
+  s.agents[0].goal = s.agents[0].start;
+  s.lifelong = true;
+  s.parking = {{1, 4}};
+  s.tasks.push_back({"task0", 0.5, {3, 4}, {8, 4}});
+  s.tasks.push_back({"task1", 4.0, {6, 1}, {8, 1}});
+  return s;
+}
+
+inline Plan lifelongPlan() {
+  Plan p;
+  p.stats.set("algorithm", std::string("hand-made"));
+  p.schedule.push_back(straight("agent0", {{0, Vec2(1, 4)}, {2, Vec2(3, 4)}, {7, Vec2(8, 4)}}));
+  return p;
+}
+
+inline std::vector<TaskRecord> lifelongLog(double delivered = 7.0) {
+  std::vector<TaskRecord> log(2);
+  log[0] = {0, 0.5, 2.0, delivered, 0.0};
+  return log;
 }
 
 }  // namespace wfsim::testing

@@ -188,6 +188,46 @@ TEST_F(Still, BadInputIsRefused) {
 namespace wfsim::render {
 namespace {
 
+// A waiting pickup is drawn on its cell from its release until it is picked up, its delivery's
+// outline in its robot's colour while the robot carries it, the load on the robot; parking
+// endpoints replace starts and goals; the status corner counts the tasks delivered.
+TEST(StillLifelong, TasksLoadsAndTheDeliveredCount) {
+  const Scenario s = testing::lifelongScenario();
+  const Plan p = testing::lifelongPlan();
+  const std::vector<TaskRecord> log = testing::lifelongLog();
+  FrameRenderer r(s, p, nullptr, 400, 300);
+  r.setTaskLog(log);
+  const ViewTransform& v = r.view();
+  const Image before = r.renderImage(0.25), waiting = r.renderImage(1.0);
+  const Image carrying = r.renderImage(5.0), done = r.renderImage(8.0);
+  const Vec2 pickup(3, 4);
+  EXPECT_FALSE(near(pixelAt(before, v, pickup), kLoadColor, 10)) << pixelAt(before, v, pickup);
+  EXPECT_PRED3(near, pixelAt(waiting, v, pickup), kLoadColor, 0);
+  EXPECT_PRED3(near, pixelAt(carrying, v, pickup), kFreeColor, 0);  // picked up at t = 2
+  // The delivery's outline, off the robot's path, while it is carried only.
+  const Vec2 outline(7.66, 4.34);  // a corner: clear of the robot at (8, 4) and its label
+  EXPECT_PRED3(near, pixelAt(waiting, v, outline), kFreeColor, 0);
+  EXPECT_PRED3(near, pixelAt(carrying, v, outline), robotColor(0), 0);
+  EXPECT_FALSE(near(pixelAt(done, v, outline), robotColor(0), 10));
+  // The robot (at (2, 4) at t = 1, (6, 4) at t = 5) carries a load between pickup and delivery.
+  EXPECT_PRED3(near, pixelAt(waiting, v, Vec2(2, 4)), robotColor(0), 0);
+  EXPECT_PRED3(near, pixelAt(carrying, v, Vec2(6, 4)), kLoadColor, 0);
+  // task1 waits at (6, 1) from t = 4 on; the robot's parking endpoint once it has left.
+  EXPECT_PRED3(near, pixelAt(carrying, v, Vec2(6, 1)), kLoadColor, 0);
+  EXPECT_PRED3(near, pixelAt(carrying, v, Vec2(1.4, 4.4)), kParkingColor, 0);
+  // The status corner: the same time with task0 delivered at 7 or not yet (at 9) differs.
+  const std::vector<TaskRecord> later = testing::lifelongLog(9.0);
+  r.setTaskLog(later);
+  const Image pending = r.renderImage(8.0);
+  const int band = bandHeight(300);
+  int differ = 0;
+  for (int y = 0; y < band; ++y) {
+    for (int x = 0; x < done.width; ++x) differ += !(done.at(x, y) == pending.at(x, y));
+  }
+  EXPECT_GT(differ, 5);
+  EXPECT_PRED3(near, pixelAt(pending, v, outline), robotColor(0), 0);  // still carried
+}
+
 TEST(StillLarge, AMapBiggerThanTheFrameStillFitsWithSubPixelRobots) {
   Scenario s;
   s.map = GridMap(600, 400);

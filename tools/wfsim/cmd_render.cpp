@@ -6,6 +6,7 @@
 #include "output_guard.hpp"
 #include "run_files.hpp"
 #include "wfsim/errors.hpp"
+#include "wfsim/lifelong.hpp"
 #include "wfsim/render/renderer.hpp"
 #include "wfsim/sim/simulator.hpp"
 
@@ -100,6 +101,10 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
     const Scenario& s = run.scenario;
     const Plan& plan = run.plan;
     const sim::SimResult* c = run.contacts();
+    // A lifelong run's plan file carries its task log: the tasks are drawn too.
+    const std::vector<TaskRecord> taskLog =
+        s.lifelong ? readTaskLog(opt->input.plan, s) : std::vector<TaskRecord>{};
+    if (!taskLog.empty()) opt->render.tasks = &taskLog;
     if (!opt->zoom.empty()) opt->render.view.zoom = parseZoom(opt->zoom, s.map);
     if (!opt->follow.empty())
       opt->render.view.follow = findAgent(s, opt->follow, opt->input.scenario);

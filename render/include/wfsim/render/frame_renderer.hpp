@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "wfsim/lifelong.hpp"
 #include "wfsim/plan.hpp"
 #include "wfsim/render/frame_state.hpp"
 #include "wfsim/render/image.hpp"
@@ -24,6 +25,11 @@ class FrameRenderer {
   ~FrameRenderer();
   FrameRenderer(const FrameRenderer&) = delete;
   FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+  // A lifelong run's task log (readTaskLog; it must outlive the renderer): from now on frames
+  // drawn by time show its waiting pickups and pending deliveries, the robots carrying a load and
+  // the count delivered; parking endpoints replace starts and goals.
+  void setTaskLog(const std::vector<TaskRecord>& log);
 
   int width() const;
   int height() const;

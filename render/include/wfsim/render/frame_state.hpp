@@ -19,7 +19,8 @@ struct RobotState {
   bool waiting = false;   // resting before its goal
   bool finished = false;  // at its goal for good
   bool inContact = false;
-  int heldBy = -1;  // the robot it waits for under ordered execution, or -1
+  int heldBy = -1;        // the robot it waits for under ordered execution, or -1
+  bool carrying = false;  // lifelong: it has picked up a task it has not yet delivered
 };
 
 struct ContactMarker {
@@ -27,6 +28,14 @@ struct ContactMarker {
   double strength = 1.0;  // 1 during the contact, fading to 0 over kContactHold
   int a = -1;             // the robots in contact; b is -1 for a wall
   int b = -1;
+};
+
+// A lifelong task at time t: a pickup released and waiting, or a delivery its robot is carrying
+// to (robot >= 0).
+struct TaskMarker {
+  Cell cell;
+  bool pickup = true;
+  int robot = -1;
 };
 
 // What one frame shows; no GL involved, so it is tested on its own.
@@ -37,6 +46,11 @@ struct FrameState {
   int finished = 0;
   int contactsSoFar = 0;      // contact records begun by time t
   bool haveContacts = false;  // a simulation result was given
+  // Lifelong runs (addTaskState): the tasks waiting at time t, and how many are delivered.
+  std::vector<TaskMarker> tasks;
+  int delivered = 0;
+  int taskCount = 0;
+  bool haveTasks = false;
 };
 
 // The schedule must be in scenario order (matchScheduleToScenario); contacts may be null.

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "wfsim/lifelong.hpp"
 #include "wfsim/plan.hpp"
 #include "wfsim/render/view.hpp"
 #include "wfsim/scenario.hpp"
@@ -21,6 +22,8 @@ struct RenderOptions {
   bool progress = false;     // draw a progress bar on stderr (pass "stderr is a terminal")
   bool progressLog = false;  // otherwise a log line on stderr every few seconds
   ViewOptions view;          // --zoom, --follow
+  // A lifelong run's task log, drawn when set (FrameRenderer::setTaskLog); must outlive the call.
+  const std::vector<TaskRecord>* tasks = nullptr;
 };
 
 struct RenderSummary {

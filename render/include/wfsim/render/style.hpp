@@ -22,6 +22,10 @@ inline constexpr Rgba kWaitColor{255, 150, 0, 255};     // the ring around a wai
 inline constexpr Rgba kHeldColor{150, 40, 200, 255};    // a robot held for another one
 inline constexpr Rgba kFollowColor{20, 22, 28, 255};    // the ring around the followed robot
 inline constexpr Rgba kPanelColor{255, 255, 255, 225};  // behind the contact list
+// Lifelong runs: a load (a waiting pickup, and the square on a robot carrying one), and the
+// parking endpoints, drawn instead of starts and goals.
+inline constexpr Rgba kLoadColor{176, 98, 18, 255};  // cardboard brown
+inline constexpr Rgba kParkingColor{206, 214, 236, 255};
 inline constexpr Rgba kTextColor{20, 22, 28, 255};
 inline constexpr Rgba kHaloColor{255, 255, 255, 220};  // behind labels, for legibility
 
