@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <sstream>
 
 #include "bench_util.hpp"
 
@@ -165,6 +166,50 @@ TEST(Plot, ReadsACompressedCsv) {
   const auto c = runPlot((dir / "bad.csv.gz").string() + " --table");
   EXPECT_EQ(c.exitCode, 2) << c.out;
   EXPECT_EQ(std::count(c.out.begin(), c.out.end(), '\n'), 1) << c.out;
+}
+
+// A bench --lifelong CSV: the table holds per map, N and rate each planner's medians over seeds
+// (service time mean (p95), throughput, ms per task mean (p99)); -o draws the figure of service
+// and planning time against the task rate.
+TEST(Plot, LifelongTableAndFigureAgainstTheTaskRate) {
+  if (!havePython()) GTEST_SKIP() << "no /usr/bin/python3";
+  testing::TempDir dir;
+  const std::string header =
+      "map,agents,task_rate,tasks,parking,seed,algorithm,complete,delivered,throughput,"
+      "service_time_mean,service_time_p95,task_makespan,plan_time_per_task_mean,"
+      "plan_time_per_task_p99,plan_time_total,parking_moves,verdict,conflicts,errors,"
+      "robot_contacts,wall_contacts,sim_time,wall_time,message\n";
+  auto row = [](const std::string& algo, double rate, int seed, double service, double ms) {
+    std::ostringstream out;
+    out << "m,10," << rate << ",50,10," << seed << "," << algo << ",true,50,20," << service << ","
+        << 2 * service << ",250," << ms / 1e3 << "," << 3 * ms / 1e3 << ",0.01,0,valid,0,0,,,,"
+        << "0.1,\n";
+    return out.str();
+  };
+  std::string text = header;
+  for (int seed = 1; seed <= 3; ++seed) {
+    for (double rate : {0.5, 2.0}) {
+      text += row("c-repair", rate, seed, 10.0 * seed * rate, 0.1 * seed);
+      text += row("c-sipp", rate, seed, 5.0 * seed * rate, 0.2 * seed);
+    }
+  }
+  text += row("c-sipp", 2.0, 3, 999, 999);  // listed twice: counts once
+  testing::writeText(dir / "l.csv", text);
+  const auto t = runPlot((dir / "l.csv").string() + " --table");
+  ASSERT_EQ(t.exitCode, 0) << t.out;
+  EXPECT_NE(t.out.find("| m | 10 | 2 | 3 | 40 (80) / 20 (40) | 20.0 / 20.0 | 0.20 (0.60) / "
+                       "0.40 (1.20) |"),
+            std::string::npos)
+      << t.out;
+  EXPECT_NE(t.out.find("Columns C-Repair / C-SIPP(m)"), std::string::npos) << t.out;
+  const auto bad = runPlot((dir / "l.csv").string() + " --growth g.png");
+  EXPECT_EQ(bad.exitCode, 2) << bad.out;
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "python3-matplotlib is not installed";
+  }
+  const auto f = runPlot((dir / "l.csv").string() + " -o " + (dir / "l.png").string());
+  ASSERT_EQ(f.exitCode, 0) << f.out;
+  EXPECT_GT(std::filesystem::file_size(dir / "l.png"), 10000u);
 }
 
 TEST(Plot, BadInputGivesOneLineAndExitTwo) {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <sstream>
 
 #include "bench_util.hpp"
 #include "wfsim/planner.hpp"
@@ -126,6 +127,67 @@ TEST(BenchSweep, SimulateFillsTheContactColumns) {
     EXPECT_EQ(row.at("wall_contacts"), "0") << key << ": " << row.at("message");
   }
   EXPECT_NE(r.out.find("0 with contacts"), std::string::npos) << r.out;
+}
+
+// bench --lifelong: planners x robots x task rates x seeds, every task delivered and every plan
+// valid; a row is the `wfsim lifelong` run of the scenario `generate --tasks` draws; a finished
+// sweep is skipped when run again.
+TEST(BenchSweep, LifelongSweepDeliversEveryTaskValidatesAndResumes) {
+  testing::TempDir dir;
+  const std::string out = (dir / "lifelong.csv").string();
+  const std::string sweep =
+      "bench --lifelong --maps ma-warehouse-35x21 --agents 3,6 --task-rates 0.5,4 --tasks 12 "
+      "--seeds 1,2 -o " +
+      out;
+  const auto r = runWfsim(sweep);
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const testing::Csv csv = testing::readCsv(out);
+  EXPECT_EQ(csv.malformed, 0);
+  ASSERT_EQ(csv.rows.size(), 2u * 2u * 2u * 4u);
+  std::set<std::string> planners;
+  for (const auto& row : csv.rows) {
+    const std::string key = row.at("agents") + "," + row.at("task_rate") + "," + row.at("seed") +
+                            "," + row.at("algorithm");
+    planners.insert(row.at("algorithm"));
+    EXPECT_EQ(row.at("complete"), "true") << key << ": " << row.at("message");
+    EXPECT_EQ(row.at("delivered"), "12") << key;
+    EXPECT_EQ(row.at("verdict"), "valid") << key << ": " << row.at("message");
+    EXPECT_EQ(row.at("conflicts"), "0") << key;
+    EXPECT_GT(std::stod(row.at("throughput")), 0.0) << key;
+    EXPECT_LE(std::stod(row.at("service_time_mean")), std::stod(row.at("service_time_p95")) + 1e-9)
+        << key;
+    EXPECT_LE(std::stod(row.at("plan_time_per_task_mean")),
+              std::stod(row.at("plan_time_total")) + 1e-12)
+        << key;
+  }
+  EXPECT_EQ(planners, (std::set<std::string>{"c-repair", "aa-repair", "c-sipp", "aa-sipp"}));
+  EXPECT_NE(r.out.find("32 delivered every task, 0 invalid"), std::string::npos) << r.out;
+  const auto again = runWfsim(sweep);
+  ASSERT_EQ(again.exitCode, 0) << again.out;
+  EXPECT_NE(again.out.find("0 runs (32 skipped)"), std::string::npos) << again.out;
+  EXPECT_EQ(testing::readCsv(out).rows.size(), 32u);
+
+  // The row of 6 robots, rate 4, seed 2, aa-sipp against generate and lifelong.
+  const testing::CsvRow* row = nullptr;
+  for (const auto& x : csv.rows) {
+    if (x.at("agents") == "6" && x.at("task_rate") == "4" && x.at("seed") == "2" &&
+        x.at("algorithm") == "aa-sipp")
+      row = &x;
+  }
+  ASSERT_NE(row, nullptr);
+  const std::string scenario = (dir / "s.yaml").string();
+  ASSERT_EQ(
+      runWfsim("generate --map " + (testing::scenarioDir() / "ma-warehouse-35x21.map").string() +
+               " --agents 6 --tasks 12 --task-rate 4 --seed 2 -o " + scenario)
+          .exitCode,
+      0);
+  const auto l = runWfsim("lifelong " + scenario + " --planner aa-sipp");
+  ASSERT_EQ(l.exitCode, 0) << l.out;
+  std::ostringstream expected;
+  expected << "service time mean " << std::stod(row->at("service_time_mean")) << " p95 "
+           << std::stod(row->at("service_time_p95")) << ", makespan "
+           << std::stod(row->at("task_makespan"));
+  EXPECT_NE(l.out.find(expected.str()), std::string::npos) << expected.str() << " vs " << l.out;
 }
 
 }  // namespace

@@ -142,12 +142,24 @@ RunKey rowKey(const std::vector<std::string>& f, const std::array<std::size_t, 5
   return key;
 }
 
+std::string csvField(const std::string& text) {
+  return quoted(text);
+}
+
 ExistingOutput scanOutput(const std::filesystem::path& path) {
+  return scanOutput(path, headerLine(), columns().size(),
+                    [](const std::vector<std::string>& f, const std::string& at) {
+                      return rowKey(f, {0, 1, 2, 3, 4}, at).id();
+                    });
+}
+
+ExistingOutput scanOutput(
+    const std::filesystem::path& path, const std::string& header, std::size_t fieldCount,
+    const std::function<std::string(const std::vector<std::string>&, const std::string&)>& idOf) {
   ExistingOutput out;
   std::ifstream in(path, std::ios::binary);
   if (!in) return out;
   const std::string where = path.string();
-  const std::string header = headerLine();
   std::string line;
   std::uintmax_t offset = 0;
   int lineNo = 0;
@@ -167,12 +179,12 @@ ExistingOutput scanOutput(const std::filesystem::path& path) {
       out.hasHeader = true;
     } else {
       const std::vector<std::string> f = splitCsvLine(line);
-      if (f.size() != columns().size()) {
-        throw InputError(where + ":" + std::to_string(lineNo),
-                         "has " + std::to_string(f.size()) + " fields, expected " +
-                             std::to_string(columns().size()));
+      if (f.size() != fieldCount) {
+        throw InputError(
+            where + ":" + std::to_string(lineNo),
+            "has " + std::to_string(f.size()) + " fields, expected " + std::to_string(fieldCount));
       }
-      out.done.insert(rowKey(f, {0, 1, 2, 3, 4}, where + ":" + std::to_string(lineNo)).id());
+      out.done.insert(idOf(f, where + ":" + std::to_string(lineNo)));
     }
     offset = next;
   }

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <set>
 #include <string>
@@ -55,6 +56,14 @@ struct ExistingOutput {
 // Reads `path` (missing or empty: nothing done). Throws InputError when it is not a results CSV
 // of these columns or a complete line is malformed.
 ExistingOutput scanOutput(const std::filesystem::path& path);
+// The same for a CSV whose first line is `header` (with its newline) and whose rows have
+// `fieldCount` fields; `idOf(fields, where)` gives a row's run id.
+ExistingOutput scanOutput(
+    const std::filesystem::path& path, const std::string& header, std::size_t fieldCount,
+    const std::function<std::string(const std::vector<std::string>&, const std::string&)>& idOf);
+
+// One CSV field: quoted when it holds a comma or a quote, newlines made spaces.
+std::string csvField(const std::string& text);
 
 // Appends whole lines with one write(2) each to a file opened O_APPEND.
 class CsvAppender {

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "bench_csv.hpp"
+#include "bench_lifelong.hpp"
 #include "bench_merge.hpp"
 #include "bench_progress.hpp"
 #include "bench_run.hpp"
@@ -14,6 +15,7 @@
 #include "commands.hpp"
 #include "params.hpp"
 #include "wfsim/errors.hpp"
+#include "wfsim/lifelong.hpp"
 #include "wfsim/planner.hpp"
 #include "wfsim/wfi.hpp"
 
@@ -44,6 +46,11 @@ struct BenchOptions {
   bool simulate = false;
   bool list = false;
   std::vector<std::string> params;
+  // --lifelong: Token Passing over task streams instead of one-shot instances.
+  bool lifelong = false;
+  std::string taskRates = "0.2,1,10";
+  int tasks = 500;
+  int parking = 0;
 };
 
 // The scenarios/ folder: beside the build folder the binary sits in (build/wfsim ->
@@ -147,6 +154,43 @@ void checkParams(const std::vector<ParamSetting>& settings,
   }
 }
 
+// bench --lifelong: planners x robots x task rates x seeds of generated lifelong instances. The
+// sweep's defaults (maps, agents, seeds, algorithms) are the lifelong ones unless given.
+int runLifelongBench(BenchOptions opt, const CLI::App& sub) {
+  if (opt.output.empty() && !opt.list) throw InputError("bench", "-o RESULTS.csv is required");
+  if (opt.jobs != 1) throw InputError("--jobs", "bench --lifelong runs one run at a time");
+  if (opt.tasks < 1) throw InputError("--tasks", "must be positive");
+  if (opt.parking < 0) throw InputError("--parking", "must not be negative");
+  if (sub.count("--maps") == 0) opt.maps = "ma-warehouse-35x21";
+  if (sub.count("--agents") == 0) opt.agents = "10,30,50";
+  if (sub.count("--seeds") == 0) opt.seeds = "1";
+  bench::LifelongSweep sweep;
+  for (const std::string& item : bench::parseNameList(opt.maps, "--maps")) {
+    sweep.maps.push_back(isMapPath(item) ? fs::path(item).stem().string() : item);
+  }
+  for (std::uint64_t n : bench::parseNumberList(opt.agents, "--agents")) {
+    if (n < 1 || n > 100'000) {
+      throw InputError("--agents", std::to_string(n) + " is not between 1 and 100000");
+    }
+    sweep.agents.push_back(static_cast<int>(n));
+  }
+  sweep.taskRates = bench::parseRateList(opt.taskRates, "--task-rates");
+  sweep.tasks = opt.tasks;
+  sweep.parking = opt.parking;
+  sweep.seeds = bench::parseNumberList(opt.seeds, "--seeds");
+  const std::vector<std::string> known = lifelongPlannerNames();
+  std::string names;
+  for (const std::string& k : known) names += (names.empty() ? "" : ",") + k;
+  sweep.algorithms = bench::parseNameList(sub.count("--algos") ? opt.algos : names, "--algos");
+  for (const std::string& a : sweep.algorithms) {
+    if (std::find(known.begin(), known.end(), a) == known.end()) {
+      throw InputError("--algos", "unknown lifelong planner '" + a + "' (one of " + names + ")");
+    }
+  }
+  const auto maps = loadMaps(bench::parseNameList(opt.maps, "--maps"), opt.mapDir);
+  return bench::runLifelongBench(sweep, maps, {opt.output, opt.simulate, opt.list});
+}
+
 int runBench(const BenchOptions& opt) {
   if (opt.output.empty() && !opt.list) throw InputError("bench", "-o RESULTS.csv is required");
   if (!(opt.timeLimit > 0.0) || !std::isfinite(opt.timeLimit)) {
@@ -227,9 +271,19 @@ void addBenchCommand(CLI::App& app, Registry& registry) {
   sub->add_option("-o,--output", opt->output,
                   "Results CSV; rows already in it are skipped (resume)");
   sub->add_flag("--list", opt->list, "Print the runs still to do, one a line, and stop");
+  sub->add_flag("--lifelong", opt->lifelong,
+                "Token Passing over generated lifelong instances (planners x --agents x "
+                "--task-rates x --seeds); defaults --maps ma-warehouse-35x21, --agents 10,30,50, "
+                "--seeds 1, --algos every lifelong planner");
+  sub->add_option("--task-rates", opt->taskRates, "--lifelong: tasks released per time unit")
+      ->capture_default_str();
+  sub->add_option("--tasks", opt->tasks, "--lifelong: tasks per instance")->capture_default_str();
+  sub->add_option("--parking", opt->parking,
+                  "--lifelong: parking endpoints (default and at least: the robots)");
   // Before bench's runner: `bench merge` marks bench parsed too, and the first parsed one runs.
   addBenchMergeCommand(*sub, registry, [opt] { return parseSweep(*opt); });
-  registry.add(sub, [opt] { return runBench(*opt); });
+  registry.add(
+      sub, [opt, sub] { return opt->lifelong ? runLifelongBench(*opt, *sub) : runBench(*opt); });
 }
 
 }  // namespace wfsim::cli

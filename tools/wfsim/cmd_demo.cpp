@@ -1,14 +1,74 @@
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "commands.hpp"
 #include "wfsim/errors.hpp"
+#include "wfsim/lifelong.hpp"
 #include "wfsim/planner.hpp"
 #include "wfsim/render/renderer.hpp"
 #include "wfsim/sim/simulator.hpp"
 #include "wfsim/validator.hpp"
+#include "wfsim/wfi.hpp"
 
 namespace wfsim::cli {
+
+namespace {
+
+// demo --lifelong: Token Passing over the scenario's tasks, then validate, simulate and render
+// the run with its tasks, as the one-shot demo does.
+int runLifelongDemo(const std::string& scenarioPath, const std::string& algo,
+                    const std::filesystem::path& dir) {
+  const Scenario s = loadScenario(scenarioPath);
+  if (!s.lifelong) throw InputError(scenarioPath, "has no 'tasks' (not lifelong)");
+  const WellFormedReport wfi = checkWellFormed(s);
+  if (!wfi.wellFormed) {
+    throw PlanningError(scenarioPath + ": not well-formed MAPD: " + wfi.problem,
+                        kExitPlanningFailed);
+  }
+  LifelongOptions options;
+  options.planner = algo;
+  const LifelongRun run = runLifelong(s, options);
+  if (!run.complete) {
+    throw PlanningError(scenarioPath + ": " + algo + ": " + run.message, kExitPlanningFailed);
+  }
+  std::ostringstream text;
+  writeLifelongRun(text, s, run);
+  writeFileAtomically(dir / "run.yaml", text.str());
+  const LifelongMetrics& m = run.metrics;
+  std::cout << "lifelong: " << algo << ", " << s.agents.size() << " robots, " << m.delivered << "/"
+            << m.tasks << " tasks delivered by t = " << m.makespan << ", service time mean "
+            << m.serviceMean << ", " << 1e3 * m.planMean << " ms of planning per task -> "
+            << (dir / "run.yaml").string() << "\n";
+
+  const ValidationReport report = validatePlan(s, run.plan);
+  std::cout << "validate: " << (report.valid() ? "valid" : "INVALID") << ", "
+            << report.conflicts.size() << " conflicts\n";
+
+  const sim::SimResult result = sim::simulate(s, run.plan, sim::SimOptions{});
+  sim::writeSimResultFile(dir / "sim.yaml", result, s);
+  std::cout << "simulate: " << result.robotContacts << " robot-robot and " << result.wallContacts
+            << " robot-wall contacts in Box2D, " << result.steps << " steps -> "
+            << (dir / "sim.yaml").string() << "\n";
+  render::RenderOptions video;
+  video.progress = stderrIsTerminal();
+  video.tasks = &run.log;
+  // The run is long: four simulated seconds per video second, and a still a quarter in.
+  video.speed = 4.0;
+  const double stillAt = 0.25 * m.makespan;
+  render::renderStill(s, run.plan, &result, stillAt, video, dir / "demo.png");
+  const render::RenderSummary summary =
+      render::renderVideo(s, run.plan, &result, video, dir / "demo.mp4");
+  std::cout << "render:   " << summary.frames << " frames at " << video.width << "x" << video.height
+            << ", " << summary.fps() << " fps -> " << (dir / "demo.mp4").string()
+            << ", still at t = " << stillAt << " -> " << (dir / "demo.png").string() << "\n";
+  const int contacts = result.robotContacts + result.wallContacts;
+  std::cout << "contacts: " << contacts << "\n";
+  return report.valid() && contacts == 0 ? kExitOk : kExitConflict;
+}
+
+}  // namespace
 
 // The main job on one scenario: plan, validate exactly, execute in Box2D, and render a video.
 void addDemoCommand(CLI::App& app, Registry& registry) {
@@ -16,22 +76,37 @@ void addDemoCommand(CLI::App& app, Registry& registry) {
     std::string scenario;
     std::string algo = "aa-repair";
     std::string outDir = "out";
+    bool lifelong = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "demo", "Plan, validate, simulate and render a scenario (default: the shipped demo)");
   sub->add_option("scenario", opt->scenario,
                   "Scenario YAML (default: scenarios/demo.yaml beside the source tree)");
-  sub->add_option("--algo", opt->algo, "Algorithm")->check(CLI::IsMember(plannerNames()));
+  sub->add_option("--algo", opt->algo, "Algorithm (with --lifelong: its single-robot planner)");
+  sub->add_flag("--lifelong", opt->lifelong,
+                "A lifelong run (default scenarios/ma-warehouse-lifelong.yaml): Token Passing, "
+                "then validate, simulate and render with its tasks; writes run.yaml");
   sub->add_option("-o,--output-dir", opt->outDir,
                   "Folder for plan.yaml, sim.yaml, demo.mp4 and demo.png");
-  registry.add(sub, [opt] {
-    const std::string scenarioPath = opt->scenario.empty()
-                                         ? std::string(WFSIM_SOURCE_DIR) + "/scenarios/demo.yaml"
-                                         : opt->scenario;
-    const Scenario s = loadScenario(scenarioPath);
+  registry.add(sub, [opt]() -> int {
+    const std::string scenarioPath =
+        opt->scenario.empty()
+            ? std::string(WFSIM_SOURCE_DIR) +
+                  (opt->lifelong ? "/scenarios/ma-warehouse-lifelong.yaml" : "/scenarios/demo.yaml")
+            : opt->scenario;
+    const std::vector<std::string> known = opt->lifelong ? lifelongPlannerNames() : plannerNames();
+    if (std::find(known.begin(), known.end(), opt->algo) == known.end()) {
+      std::string names;
+      for (const std::string& k : known) names += (names.empty() ? "" : ", ") + k;
+      throw InputError("--algo", "unknown " +
+                                     std::string(opt->lifelong ? "lifelong planner" : "algorithm") +
+                                     " '" + opt->algo + "' (one of " + names + ")");
+    }
     std::filesystem::create_directories(opt->outDir);
     const std::filesystem::path dir(opt->outDir);
+    if (opt->lifelong) return runLifelongDemo(scenarioPath, opt->algo, dir);
+    const Scenario s = loadScenario(scenarioPath);
 
     Evaluation run = runPlanner(opt->algo, s);
     if (!run.status.solved()) {

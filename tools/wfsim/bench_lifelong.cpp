@@ -1,0 +1,273 @@
+#include "bench_lifelong.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <set>
+
+#include "bench_csv.hpp"
+#include "wfsim/errors.hpp"
+#include "wfsim/sim/simulator.hpp"
+#include "wfsim/validator.hpp"
+#include "wfsim/wfi.hpp"
+
+namespace wfsim::bench {
+
+namespace {
+
+std::string optionalNumber(const std::optional<double>& v) {
+  return v ? formatNumber(*v) : "";
+}
+
+std::string optionalCount(const std::optional<long long>& v) {
+  return v ? std::to_string(*v) : "";
+}
+
+std::string join(const std::string& a, const std::string& b) {
+  return a.empty() ? b : a + "; " + b;
+}
+
+}  // namespace
+
+std::string LifelongKey::id() const {
+  return map + "," + std::to_string(agents) + "," + formatNumber(taskRate) + "," +
+         std::to_string(tasks) + "," + std::to_string(parking) + "," + std::to_string(seed) + "," +
+         algorithm;
+}
+
+std::vector<double> parseRateList(const std::string& text, const std::string& where) {
+  std::vector<double> rates;
+  std::set<double> seen;
+  for (const std::string& item : parseNameList(text, where)) {
+    std::size_t used = 0;
+    double r = 0.0;
+    try {
+      r = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || !(r > 0.0) || !std::isfinite(r)) {
+      throw InputError(where, "'" + item + "' is not a positive number of tasks per time unit");
+    }
+    if (!seen.insert(r).second) throw InputError(where, "'" + item + "' is given twice");
+    rates.push_back(r);
+  }
+  return rates;
+}
+
+std::vector<LifelongKey> lifelongRunList(const LifelongSweep& sweep) {
+  std::vector<LifelongKey> runs;
+  for (const std::string& map : sweep.maps) {
+    for (int agents : sweep.agents) {
+      for (double rate : sweep.taskRates) {
+        for (std::uint64_t seed : sweep.seeds) {
+          for (const std::string& a : sweep.algorithms) {
+            runs.push_back(
+                {map, agents, rate, sweep.tasks, std::max(sweep.parking, agents), seed, a});
+          }
+        }
+      }
+    }
+  }
+  return runs;
+}
+
+const std::vector<std::string>& lifelongColumns() {
+  static const std::vector<std::string> kColumns = {"map",
+                                                    "agents",
+                                                    "task_rate",
+                                                    "tasks",
+                                                    "parking",
+                                                    "seed",
+                                                    "algorithm",
+                                                    "complete",
+                                                    "delivered",
+                                                    "throughput",
+                                                    "service_time_mean",
+                                                    "service_time_p95",
+                                                    "task_makespan",
+                                                    "plan_time_per_task_mean",
+                                                    "plan_time_per_task_p99",
+                                                    "plan_time_total",
+                                                    "parking_moves",
+                                                    "verdict",
+                                                    "conflicts",
+                                                    "errors",
+                                                    "robot_contacts",
+                                                    "wall_contacts",
+                                                    "sim_time",
+                                                    "wall_time",
+                                                    "message"};
+  return kColumns;
+}
+
+std::string lifelongHeaderLine() {
+  std::string line;
+  for (const std::string& c : lifelongColumns()) line += (line.empty() ? "" : ",") + c;
+  return line + "\n";
+}
+
+std::string formatLifelongRow(const LifelongRow& r) {
+  const LifelongMetrics* m = r.metrics ? &*r.metrics : nullptr;
+  auto metric = [m](double LifelongMetrics::*field) {
+    return m ? formatNumber(m->*field) : std::string();
+  };
+  auto count = [m](long long LifelongMetrics::*field) {
+    return m ? std::to_string(m->*field) : std::string();
+  };
+  const std::vector<std::string> fields = {csvField(r.key.map),
+                                           std::to_string(r.key.agents),
+                                           formatNumber(r.key.taskRate),
+                                           std::to_string(r.key.tasks),
+                                           std::to_string(r.key.parking),
+                                           std::to_string(r.key.seed),
+                                           csvField(r.key.algorithm),
+                                           r.complete ? "true" : "false",
+                                           count(&LifelongMetrics::delivered),
+                                           metric(&LifelongMetrics::throughput),
+                                           metric(&LifelongMetrics::serviceMean),
+                                           metric(&LifelongMetrics::serviceP95),
+                                           metric(&LifelongMetrics::makespan),
+                                           metric(&LifelongMetrics::planMean),
+                                           metric(&LifelongMetrics::planP99),
+                                           metric(&LifelongMetrics::planTotal),
+                                           count(&LifelongMetrics::parkingMoves),
+                                           r.verdict,
+                                           optionalCount(r.conflicts),
+                                           optionalCount(r.errors),
+                                           optionalCount(r.robotContacts),
+                                           optionalCount(r.wallContacts),
+                                           optionalNumber(r.simTime),
+                                           formatNumber(r.wallTime),
+                                           csvField(r.message)};
+  std::string line;
+  for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + fields[i];
+  return line + "\n";
+}
+
+LifelongRow runLifelongOne(const LifelongKey& key, const LoadedMap& map, bool simulate) {
+  LifelongRow row;
+  row.key = key;
+  Scenario s;
+  try {
+    s = generateLifelong(map.map, map.file, key.agents, key.parking, key.tasks, key.taskRate,
+                         key.seed);
+  } catch (const std::exception& e) {
+    row.message = std::string("generate: ") + e.what();
+    return row;
+  }
+  const WellFormedReport wfi = checkWellFormed(s);
+  if (!wfi.wellFormed) {
+    row.message = "not well-formed MAPD: " + wfi.problem;
+    return row;
+  }
+  LifelongRun run;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    LifelongOptions options;
+    options.planner = key.algorithm;
+    run = runLifelong(s, options);
+  } catch (const std::exception& e) {
+    row.message = e.what();
+    return row;
+  }
+  row.wallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  row.complete = run.complete;
+  row.metrics = run.metrics;
+  row.message = run.message;
+  try {
+    const ValidationReport report = validatePlan(s, run.plan);
+    row.verdict = report.valid() ? "valid" : "invalid";
+    row.conflicts = static_cast<long long>(report.conflicts.size());
+    row.errors = static_cast<long long>(report.errors.size());
+    if (!report.errors.empty()) row.message = join(row.message, report.errors.front());
+  } catch (const std::exception& e) {
+    row.verdict = "invalid";
+    row.message = join(row.message, std::string("validate: ") + e.what());
+  }
+  if (!simulate) return row;
+  const auto simStart = std::chrono::steady_clock::now();
+  try {
+    const sim::SimResult result = sim::simulate(s, run.plan, sim::SimOptions{});
+    row.simTime =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - simStart).count();
+    row.robotContacts = result.robotContacts;
+    row.wallContacts = result.wallContacts;
+  } catch (const std::exception& e) {
+    row.message = join(row.message, std::string("simulate: ") + e.what());
+  }
+  return row;
+}
+
+int runLifelongBench(const LifelongSweep& sweep, const std::map<std::string, LoadedMap>& maps,
+                     const LifelongBenchOptions& options) {
+  namespace fs = std::filesystem;
+  const std::vector<LifelongKey> all = lifelongRunList(sweep);
+  ExistingOutput existing;
+  if (!options.output.empty()) {
+    if (fs::is_directory(options.output)) {
+      throw InputError("-o", "'" + options.output.string() + "' is a folder");
+    }
+    existing = scanOutput(options.output, lifelongHeaderLine(), lifelongColumns().size(),
+                          [](const std::vector<std::string>& f, const std::string& where) {
+                            LifelongKey k;
+                            k.map = f[0];
+                            try {
+                              k.agents = std::stoi(f[1]);
+                              k.taskRate = std::stod(f[2]);
+                              k.tasks = std::stoi(f[3]);
+                              k.parking = std::stoi(f[4]);
+                              k.seed = std::stoull(f[5]);
+                            } catch (const std::exception&) {
+                              throw InputError(where,
+                                               "bad agents, task_rate, tasks, parking or "
+                                               "seed field");
+                            }
+                            k.algorithm = f[6];
+                            return k.id();
+                          });
+  }
+  std::vector<LifelongKey> todo;
+  for (const LifelongKey& k : all) {
+    if (!existing.done.contains(k.id())) todo.push_back(k);
+  }
+  if (options.list) {
+    for (const LifelongKey& k : todo) std::cout << k.id() << "\n";
+    return kExitOk;
+  }
+  if (existing.tornLastLine) {
+    fs::resize_file(options.output, existing.keepBytes);
+    std::cerr << "bench: dropped the torn last line of " << options.output.string() << "\n";
+  }
+  CsvAppender output(options.output);
+  if (!existing.hasHeader) output.append(lifelongHeaderLine());
+  const std::size_t skipped = all.size() - todo.size();
+  if (skipped > 0) {
+    std::cerr << "bench: " << skipped << " of " << all.size() << " runs already in "
+              << options.output.string() << ", skipped\n";
+  }
+  std::size_t complete = 0, invalid = 0, contacts = 0;
+  for (std::size_t i = 0; i < todo.size(); ++i) {
+    const LifelongKey& k = todo[i];
+    const LifelongRow row = runLifelongOne(k, maps.at(k.map), options.simulate);
+    output.append(formatLifelongRow(row));
+    complete += row.complete;
+    invalid += row.verdict != "valid";
+    contacts += row.robotContacts.value_or(0) + row.wallContacts.value_or(0) > 0;
+    std::cerr << "bench: " << i + 1 << "/" << todo.size() << " " << k.id() << ": "
+              << (row.metrics ? std::to_string(row.metrics->delivered) : std::string("0")) << "/"
+              << k.tasks << " delivered";
+    if (row.metrics) std::cerr << ", " << 1e3 * row.metrics->planMean << " ms per task";
+    if (!row.message.empty()) std::cerr << " (" << row.message << ")";
+    std::cerr << "\n";
+  }
+  std::cout << "bench --lifelong: " << todo.size() << " runs (" << skipped << " skipped), "
+            << complete << " delivered every task, " << invalid << " invalid";
+  if (options.simulate) std::cout << ", " << contacts << " with contacts";
+  std::cout << "; rows in " << options.output.string() << "\n";
+  return kExitOk;
+}
+
+}  // namespace wfsim::bench
