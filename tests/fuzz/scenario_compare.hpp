@@ -31,6 +31,18 @@ inline void scenarioRoundTrip(Scenario s) {
       roundTripBroken("agent " + std::to_string(i) + " '" + a.name + "'", out.str());
     }
   }
+  // A lifelong scenario's tasks and parking endpoints.
+  if (back.lifelong != s.lifelong) roundTripBroken("the lifelong flag", out.str());
+  if (back.parking != s.parking) roundTripBroken("the parking endpoints", out.str());
+  if (back.tasks.size() != s.tasks.size()) roundTripBroken("the task count", out.str());
+  for (std::size_t i = 0; i < s.tasks.size(); ++i) {
+    const Task& a = s.tasks[i];
+    const Task& b = back.tasks[i];
+    if (a.name != b.name || a.release != b.release || a.pickup != b.pickup ||
+        a.delivery != b.delivery) {
+      roundTripBroken("task " + std::to_string(i) + " '" + a.name + "'", out.str());
+    }
+  }
 }
 
 }  // namespace wfsim::fuzz

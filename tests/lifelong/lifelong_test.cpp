@@ -173,6 +173,11 @@ TEST(LifelongCli, GeneratedScenarioIsWellFormedAndItsRunValidates) {
   const std::vector<TaskRecord> log = readTaskLog(dir / "run.yaml", s);
   ASSERT_EQ(log.size(), 30u);
   for (const TaskRecord& r : log) EXPECT_GE(r.delivered, 0.0);
+  // render reads the task log from the run file (the pixels are the render suite's).
+  auto still = runWfsim("render " + (dir / "s.yaml").string() + " " + (dir / "run.yaml").string() +
+                        " --at 20 --size 320x200 -o " + (dir / "still.png").string());
+  EXPECT_EQ(still.exitCode, 0) << still.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "still.png"));
 }
 
 TEST(LifelongCli, BadInputIsOneLineAndExit2) {
