@@ -202,6 +202,10 @@ TEST(Plot, LifelongTableAndFigureAgainstTheTaskRate) {
             std::string::npos)
       << t.out;
   EXPECT_NE(t.out.find("Columns C-Repair / C-SIPP(m)"), std::string::npos) << t.out;
+  const auto ratio = runPlot((dir / "l.csv").string() + " --ratio c-repair/c-sipp");
+  ASSERT_EQ(ratio.exitCode, 0) << ratio.out;
+  EXPECT_NE(ratio.out.find("| m | 10 | 2 | 0.50x | 2.00x | 1.00x |"), std::string::npos)
+      << ratio.out;
   const auto bad = runPlot((dir / "l.csv").string() + " --growth g.png");
   EXPECT_EQ(bad.exitCode, 2) << bad.out;
   if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
