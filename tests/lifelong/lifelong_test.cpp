@@ -106,6 +106,22 @@ TEST(Lifelong, TaskAtAnotherRobotsRestingPlaceWaitsUntilItMovesAway) {
   }
 }
 
+// Found by bench --lifelong (Ma's warehouse, 30 robots, rate 2, seed 2): a robot that delivers
+// onto its next task's pickup starts its next leg where another robot's planned disc touched it
+// on arrival, so its start's safe interval opened 1e-14 after now and AA-SIPP found nothing.
+// The tasks released after the failure (t = 107) are left out: the run to there is the same.
+TEST(Lifelong, RobotStartingWhereItWasJustTouchedIsPlanned) {
+  const GridMap map = loadMovingAiMap(testing::scenarioDir() / "ma-warehouse-35x21.map");
+  Scenario s = generateLifelong(map, "ma-warehouse-35x21.map", 30, 50, 500, 2.0, 2);
+  s.tasks.resize(240);
+  LifelongOptions o;
+  o.planner = "aa-sipp";
+  const LifelongRun run = runLifelong(s, o);
+  EXPECT_TRUE(run.complete) << run.message;
+  EXPECT_EQ(run.metrics.delivered, 240);
+  EXPECT_TRUE(validatePlan(s, run.plan).valid());
+}
+
 TEST(Lifelong, RunIsDeterministicForASeed) {
   const Scenario s = generateLifelong(smallWarehouse(6), "", 4, 4, 15, 1.0, 7);
   for (const std::string& planner : {std::string("c-repair"), std::string("aa-sipp")}) {

@@ -186,8 +186,13 @@ SearchResult SippSearch::runFrom(SafeIntervalSpace& space, Cell start, double st
   };
   if (distance_[startCell] < 0) return finish(SearchResult::Status::kNoPath);
   const auto [s0, s1] = space.intervalsOf(startCell);
-  // The agent is at its start at startTime, so it must be safe there from the first instant.
-  if (s0 == s1 || space.interval(s0).lo > startTime) return finish(SearchResult::Status::kNoPath);
+  // The agent is at its start at startTime, so it must be safe there from the first instant (up
+  // to rounding: a lifelong robot that has just arrived may find its start's interval opening
+  // 1e-14 later, where another robot's planned disc touched it at its arrival).
+  constexpr double kStartSlack = 1e-9;
+  if (s0 == s1 || space.interval(s0).lo > startTime + kStartSlack) {
+    return finish(SearchResult::Status::kNoPath);
+  }
   grow(space.stateCount());
   g_[s0] = startTime;
   push({startTime + heuristic(startCell), startTime, s0, -1, true});
