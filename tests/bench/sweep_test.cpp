@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 #include <sstream>
 
@@ -188,6 +189,14 @@ TEST(BenchSweep, LifelongSweepDeliversEveryTaskValidatesAndResumes) {
            << std::stod(row->at("service_time_p95")) << ", makespan "
            << std::stod(row->at("task_makespan"));
   EXPECT_NE(l.out.find(expected.str()), std::string::npos) << expected.str() << " vs " << l.out;
+  // Bad flags: one line, exit 2.
+  for (const char* flags : {"--task-rates 0,1", "--task-rates 1,1", "--algos ecbs", "--shard 1/2",
+                            "--jobs 2", "--maps empty-64-64"}) {
+    const auto bad = runWfsim(std::string("bench --lifelong --agents 2 --tasks 3 ") + flags +
+                              " -o " + (dir / "bad.csv").string());
+    EXPECT_EQ(bad.exitCode, 2) << flags << ": " << bad.out;
+    EXPECT_EQ(std::count(bad.out.begin(), bad.out.end(), '\n'), 1) << flags << ": " << bad.out;
+  }
 }
 
 }  // namespace

@@ -204,6 +204,19 @@ LifelongRow runLifelongOne(const LifelongKey& key, const LoadedMap& map, bool si
 int runLifelongBench(const LifelongSweep& sweep, const std::map<std::string, LoadedMap>& maps,
                      const LifelongBenchOptions& options) {
   namespace fs = std::filesystem;
+  // Fails early, with exit 2, when a map cannot hold an instance at all (no shelves, too few
+  // parking cells for the robots).
+  for (const std::string& name : sweep.maps) {
+    for (int agents : sweep.agents) {
+      try {
+        const LoadedMap& m = maps.at(name);
+        (void)generateLifelong(m.map, m.file, agents, sweep.parking, 1, sweep.taskRates.front(),
+                               sweep.seeds.front());
+      } catch (const InputError& e) {
+        throw InputError("", std::string(e.what()) + " (map " + name + ")");
+      }
+    }
+  }
   const std::vector<LifelongKey> all = lifelongRunList(sweep);
   ExistingOutput existing;
   if (!options.output.empty()) {

@@ -159,6 +159,9 @@ void checkParams(const std::vector<ParamSetting>& settings,
 int runLifelongBench(BenchOptions opt, const CLI::App& sub) {
   if (opt.output.empty() && !opt.list) throw InputError("bench", "-o RESULTS.csv is required");
   if (opt.jobs != 1) throw InputError("--jobs", "bench --lifelong runs one run at a time");
+  for (const char* flag : {"--shard", "--param", "--layout", "--time-limit"}) {
+    if (sub.count(flag) > 0) throw InputError(flag, "is not an option of bench --lifelong");
+  }
   if (opt.tasks < 1) throw InputError("--tasks", "must be positive");
   if (opt.parking < 0) throw InputError("--parking", "must not be negative");
   if (sub.count("--maps") == 0) opt.maps = "ma-warehouse-35x21";
