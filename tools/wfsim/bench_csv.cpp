@@ -26,6 +26,8 @@ std::string quoted(const std::string& text) {
   return out + "\"";
 }
 
+}  // namespace
+
 std::string optionalNumber(const std::optional<double>& v) {
   return v ? formatNumber(*v) : "";
 }
@@ -34,7 +36,9 @@ std::string optionalCount(const std::optional<long long>& v) {
   return v ? std::to_string(*v) : "";
 }
 
-}  // namespace
+std::string joinMessages(const std::string& a, const std::string& b) {
+  return a.empty() ? b : a + "; " + b;
+}
 
 const std::vector<std::string>& columns() {
   static const std::vector<std::string> kColumns = {"map",

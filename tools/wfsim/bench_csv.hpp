@@ -64,6 +64,11 @@ ExistingOutput scanOutput(
 
 // One CSV field: quoted when it holds a comma or a quote, newlines made spaces.
 std::string csvField(const std::string& text);
+// An optional figure's field: empty when absent.
+std::string optionalNumber(const std::optional<double>& v);
+std::string optionalCount(const std::optional<long long>& v);
+// A row's message with one more problem: "a; b".
+std::string joinMessages(const std::string& a, const std::string& b);
 
 // Appends whole lines with one write(2) each to a file opened O_APPEND.
 class CsvAppender {

@@ -15,22 +15,6 @@
 
 namespace wfsim::bench {
 
-namespace {
-
-std::string optionalNumber(const std::optional<double>& v) {
-  return v ? formatNumber(*v) : "";
-}
-
-std::string optionalCount(const std::optional<long long>& v) {
-  return v ? std::to_string(*v) : "";
-}
-
-std::string join(const std::string& a, const std::string& b) {
-  return a.empty() ? b : a + "; " + b;
-}
-
-}  // namespace
-
 std::string LifelongKey::id() const {
   return map + "," + std::to_string(agents) + "," + formatNumber(taskRate) + "," +
          std::to_string(tasks) + "," + std::to_string(parking) + "," + std::to_string(seed) + "," +
@@ -182,10 +166,10 @@ LifelongRow runLifelongOne(const LifelongKey& key, const LoadedMap& map, bool si
     row.verdict = report.valid() ? "valid" : "invalid";
     row.conflicts = static_cast<long long>(report.conflicts.size());
     row.errors = static_cast<long long>(report.errors.size());
-    if (!report.errors.empty()) row.message = join(row.message, report.errors.front());
+    if (!report.errors.empty()) row.message = joinMessages(row.message, report.errors.front());
   } catch (const std::exception& e) {
     row.verdict = "invalid";
-    row.message = join(row.message, std::string("validate: ") + e.what());
+    row.message = joinMessages(row.message, std::string("validate: ") + e.what());
   }
   if (!simulate) return row;
   const auto simStart = std::chrono::steady_clock::now();
@@ -196,7 +180,7 @@ LifelongRow runLifelongOne(const LifelongKey& key, const LoadedMap& map, bool si
     row.robotContacts = result.robotContacts;
     row.wallContacts = result.wallContacts;
   } catch (const std::exception& e) {
-    row.message = join(row.message, std::string("simulate: ") + e.what());
+    row.message = joinMessages(row.message, std::string("simulate: ") + e.what());
   }
   return row;
 }

@@ -17,10 +17,6 @@ Layout layoutOf(const std::string& name) {
   return name == "warehouse" ? Layout::kWarehouse : Layout::kRandom;
 }
 
-std::string join(const std::string& a, const std::string& b) {
-  return a.empty() ? b : a + "; " + b;
-}
-
 void validateInto(Row& row, const Scenario& scenario, Plan& plan) {
   try {
     matchScheduleToScenario(plan, scenario, row.key.algorithm);
@@ -28,10 +24,10 @@ void validateInto(Row& row, const Scenario& scenario, Plan& plan) {
     row.verdict = report.valid() ? "valid" : "invalid";
     row.conflicts = static_cast<long long>(report.conflicts.size());
     row.errors = static_cast<long long>(report.errors.size());
-    if (!report.errors.empty()) row.message = join(row.message, report.errors.front());
+    if (!report.errors.empty()) row.message = joinMessages(row.message, report.errors.front());
   } catch (const std::exception& e) {
     row.verdict = "invalid";
-    row.message = join(row.message, std::string("validate: ") + e.what());
+    row.message = joinMessages(row.message, std::string("validate: ") + e.what());
   }
 }
 
@@ -43,7 +39,7 @@ void simulateInto(Row& row, const Scenario& scenario, const Plan& plan) {
     row.robotContacts = result.robotContacts;
     row.wallContacts = result.wallContacts;
   } catch (const std::exception& e) {
-    row.message = join(row.message, std::string("simulate: ") + e.what());
+    row.message = joinMessages(row.message, std::string("simulate: ") + e.what());
   }
 }
 
