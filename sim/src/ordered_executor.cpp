@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace wfsim::sim {
 
@@ -35,11 +36,48 @@ OrderedExecutor::OrderedExecutor(const DependencyGraph& graph,
                      [](const Delay& a, const Delay& b) { return a.at < b.at; });
     own_.push_back(d.factor == 1.0 ? graph.planned(i) : graph.planned(i).scaled(d.factor));
     knots_[i].push_back({0.0, 0.0});
+    position_.push_back(graph.path(i).position(0.0));
   }
+  positionHint_.assign(n, 0);
+  knotHint_.assign(n, 0);
+  knotPending_.assign(n, 0);
+  done_ = true;
+  for (int i = 0; i < n; ++i) done_ = done_ && reached(i);
+  // Followers per leader, each once (a counting sort of the dependencies by leader).
+  const std::vector<Dependency>& deps = graph.dependencies();
+  std::vector<std::vector<int>> by(n);
+  for (const Dependency& d : deps) by[d.leader].push_back(d.follower);
+  followerStart_.assign(n + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    std::sort(by[i].begin(), by[i].end());
+    by[i].erase(std::unique(by[i].begin(), by[i].end()), by[i].end());
+    followerStart_[i + 1] = followerStart_[i] + static_cast<int>(by[i].size());
+    followers_.insert(followers_.end(), by[i].begin(), by[i].end());
+  }
+  cacheBound_.assign(n, -kInfinity);
+  cacheEnd_.assign(n, -kInfinity);
+  cacheValid_.assign(n, 0);
+  lastLagging_.assign(n, 0);
+  minCritical_.assign(deps.size(), std::numeric_limits<double>::quiet_NaN());
 }
 
-bool OrderedExecutor::wantsToLeave(int i, const Robot& r, double t) const {
-  return own_[i].depart(r.s) <= t;
+bool OrderedExecutor::wantsToLeave(int i, Robot& r, double t) const {
+  return own_[i].depart(r.s, r.progressHint) <= t;
+}
+
+bool OrderedExecutor::advanceOnPiece(int i, Robot& r, double t0, double t1, double& s1) const {
+  const RobotDisturbance& d = dist_[i];
+  if (d.factor != 1.0 || t0 < r.pausedUntil) return false;
+  if (r.nextDelay < d.delays.size() && d.delays[r.nextDelay].at < t1) return false;
+  double s0;
+  if (!own_[i].withinPiece(t0, t1, r.timeHint, s0, s1) || r.s != s0) return false;
+  // Moving from a vertex (rounding can leave it there just after the knot): a stall may be due.
+  if (s1 != s0) {
+    const ProgressPath& path = graph_.path(i);
+    const int m = path.segmentAt(r.s, r.segmentHint);
+    if (r.s == path.start(m) && m >= r.nextStall) return false;
+  }
+  return true;
 }
 
 bool OrderedExecutor::advanceExact(int i, Robot& r, double t0, double t1, double limit,
@@ -48,7 +86,7 @@ bool OrderedExecutor::advanceExact(int i, Robot& r, double t0, double t1, double
   const PlannedProgress& own = own_[i];
   const RobotDisturbance& d = dist_[i];
   const double end = path.length();
-  bool onPlan = d.factor == 1.0 && r.s == own.at(t0);
+  bool onPlan = d.factor == 1.0 && r.s == own.at(t0, r.timeHint);
   wanted = false;
   double cur = t0;
   auto push = [&] {
@@ -71,7 +109,7 @@ bool OrderedExecutor::advanceExact(int i, Robot& r, double t0, double t1, double
     }
     if (r.s >= end) break;
     if (!wantsToLeave(i, r, cur)) {  // the schedule waits here
-      cur = std::min({t1, own.depart(r.s), nextDelay});
+      cur = std::min({t1, own.depart(r.s, r.progressHint), nextDelay});
       push();
       continue;
     }
@@ -80,7 +118,7 @@ bool OrderedExecutor::advanceExact(int i, Robot& r, double t0, double t1, double
       onPlan = false;
       break;
     }
-    const int m = path.segmentAt(r.s);
+    const int m = path.segmentAt(r.s, r.segmentHint);
     if (r.s == path.start(m) && m >= r.nextStall) {
       r.nextStall = m + 1;
       if (d.stalls[m] > 0.0) {
@@ -89,13 +127,13 @@ bool OrderedExecutor::advanceExact(int i, Robot& r, double t0, double t1, double
         continue;
       }
     }
-    const double planned = own.at(cur);
+    const double planned = own.at(cur, r.timeHint);
     if (r.s == planned) {
       // On its schedule: follow it to its next knot, which is a vertex or the end of a wait.
-      double next = std::min({t1, own.nextKnotAfter(cur), nextDelay});
-      double s = own.at(next);
+      double next = std::min({t1, own.nextKnotAfter(cur, r.timeHint), nextDelay});
+      double s = own.at(next, r.timeHint);
       if (s > limit) {
-        next = std::clamp(own.timeAt(limit, cur), cur, next);
+        next = std::clamp(own.timeAt(limit, cur, r.timeHint), cur, next);
         s = limit;
         onPlan = false;
       }
@@ -110,7 +148,7 @@ bool OrderedExecutor::advanceExact(int i, Robot& r, double t0, double t1, double
       const double reach = cur + (target - r.s) / c;
       const double next = std::min({t1, reach, nextDelay});
       double s = next >= reach ? target : std::min(target, r.s + c * (next - cur));
-      s = std::max(r.s, std::min(s, own.at(next)));
+      s = std::max(r.s, std::min(s, own.at(next, r.timeHint)));
       cur = next;
       r.s = s;
     }
@@ -141,7 +179,7 @@ void OrderedExecutor::advanceProfile(int i, Robot& r, double t0, double t1, doub
     if (delay.duration > 0.0) r.pausedUntil = std::max(r.pausedUntil, delay.at) + delay.duration;
   }
   if (path.segments() == 0 || (r.s >= end && r.rate == 0.0)) return;
-  const int m = path.segmentAt(r.s);
+  const int m = path.segmentAt(r.s, r.segmentHint);
   const bool atVertex = r.s == path.start(m);
   bool paused = t0 < r.pausedUntil;
   if (!paused && r.rate == 0.0) {
@@ -183,7 +221,7 @@ void OrderedExecutor::advanceProfile(int i, Robot& r, double t0, double t1, doub
     rate = std::min({r.rate + accel * dt, cruise, brake});
   }
   double s = r.s + 0.5 * (r.rate + rate) * dt;
-  s = std::min({s, own.at(t1), end});
+  s = std::min({s, own.at(t1, r.timeHint), end});
   if (!paused) {
     if (s >= stop) {
       wanted = stop == limit && limit < end && s > limit;
@@ -200,7 +238,11 @@ void OrderedExecutor::advanceProfile(int i, Robot& r, double t0, double t1, doub
 }
 
 void OrderedExecutor::pushKnot(int i, double t, double s) {
-  std::vector<Knot>& k = knots_[i];
+  mergeKnot(knots_[i], graph_.path(i), knotHint_[i], t, s);
+}
+
+void OrderedExecutor::mergeKnot(std::vector<Knot>& k, const ProgressPath& p, std::size_t& hint,
+                                double t, double s) {
   if (!k.empty() && k.back().t >= t) {
     k.back().s = s;
     return;
@@ -208,11 +250,10 @@ void OrderedExecutor::pushKnot(int i, double t, double s) {
   if (k.size() >= 2) {
     const Knot& a = k[k.size() - 2];
     const Knot& b = k.back();
-    const ProgressPath& p = graph_.path(i);
     // A robot standing still (most of them, most of the time) merges without a path lookup.
     const bool still = a.s == b.s && b.s == s;
     if (still || (sameSlope((b.s - a.s) / (b.t - a.t), (s - b.s) / (t - b.t)) &&
-                  !(p.segments() > 0 && p.start(p.segmentAt(b.s)) == b.s))) {
+                  !(p.segments() > 0 && p.start(p.segmentAt(b.s, hint)) == b.s))) {
       k.back() = {t, s};
       return;
     }
@@ -231,6 +272,51 @@ void OrderedExecutor::recordHold(int robot, int leader, double from, double to, 
   holds_.push_back({robot, leader, from, to});
 }
 
+void OrderedExecutor::bindFollower(int j, double reach, const std::vector<double>& slack,
+                                   bool cached) {
+  auto slackOf = [&](int i) { return slack.empty() ? 0.0 : slack[i]; };
+  const ProgressPath& p = graph_.path(j);
+  const std::vector<Dependency>& deps = graph_.dependencies();
+  const double s = robots_[j].s, freeEnd = freeEnd_[j];
+  std::size_t hint = robots_[j].segmentHint;
+  const int first = p.stretchOf(p.segmentAt(s, hint));
+  const int last = p.stretchOf(p.segmentAt(std::max(reach, freeEnd), hint));
+  double bound = kInfinity, lower = kInfinity;
+  int by = -1;
+  for (int k = first; k <= last; ++k) {
+    for (int idx : graph_.following(j, k)) {
+      const Dependency& d = deps[idx];
+      if (!lagging_[d.leader]) continue;
+      if (cached) {
+        // Cheap first: a leader past its stretch binds nobody, and a dependency whose lowest
+        // critical point lies beyond this step's motion cannot bind now (it counts for later).
+        const ProgressPath& lp = graph_.path(d.leader);
+        if (robots_[d.leader].s > lp.start(lp.stretchVertex(d.leaderStretch + 1))) continue;
+        double& low = minCritical_[idx];
+        if (std::isnan(low)) low = graph_.criticalPoint(d, -kInfinity);
+        if (low >= freeEnd) {
+          lower = std::min(lower, low);
+          continue;
+        }
+      }
+      // A body off its reference may be anywhere within its slack of it.
+      const double margin = slackOf(d.leader) + slackOf(j);
+      const double c =
+          graph_.criticalPoint(d, robots_[d.leader].s - slackOf(d.leader), margin) - slackOf(j);
+      lower = std::min(lower, c);
+      if (c < bound) {
+        bound = c;
+        by = d.leader;
+      }
+    }
+  }
+  bound_[j] = std::max(bound, s);
+  boundBy_[j] = by;
+  cacheValid_[j] = 1;
+  cacheBound_[j] = lower;
+  cacheEnd_[j] = last + 1 >= p.stretches() ? kInfinity : p.start(p.stretchVertex(last + 1));
+}
+
 void OrderedExecutor::step(double t0, double t1, const std::vector<double>& slack) {
   const int n = graph_.robots();
   const bool profile = limits_.active();
@@ -238,12 +324,17 @@ void OrderedExecutor::step(double t0, double t1, const std::vector<double>& slac
   bound_.assign(n, kInfinity);
   boundBy_.assign(n, -1);
   lagging_.assign(n, 0);
+  onPiece_.assign(n, 0);
   free_.resize(n);
   freeKnots_.resize(n);
   auto slackOf = [&](int i) { return slack.empty() ? 0.0 : slack[i]; };
   const double accel = limits_.maxAccel > 0.0 ? kProfileShare * limits_.maxAccel : kInfinity;
   // Each robot's motion as if nothing held it; kept, since most robots are not held.
   for (int i = 0; i < n; ++i) {
+    if (!profile && advanceOnPiece(i, robots_[i], t0, t1, freeEnd_[i])) {
+      onPiece_[i] = 1;
+      continue;
+    }
     free_[i] = robots_[i];
     freeKnots_[i].clear();
     bool wanted = false;
@@ -256,51 +347,71 @@ void OrderedExecutor::step(double t0, double t1, const std::vector<double>& slac
     freeEnd_[i] = free_[i].s;
   }
   // Only leaders behind their schedule bound their followers; a robot they bind falls behind
-  // in turn, so repeat until nothing changes. With every robot on its schedule nothing binds.
-  const bool anyLagging = std::find(lagging_.begin(), lagging_.end(), 1) != lagging_.end();
-  for (bool changed = anyLagging; changed;) {
-    changed = false;
+  // in turn, and its followers are looked at again (a worklist, to the same fixed point as
+  // passes over every robot). With every robot on its schedule nothing binds.
+  const bool cached = slack.empty() && !profile;
+  auto invalidateFollowers = [&](int i, bool enqueue) {
+    for (int q = followerStart_[i]; q < followerStart_[i + 1]; ++q) {
+      cacheValid_[followers_[q]] = 0;
+      if (enqueue) queue_.push_back(followers_[q]);
+    }
+  };
+  bool anyLagging = false;
+  for (int i = 0; i < n; ++i) {
+    anyLagging = anyLagging || lagging_[i];
+    if (lagging_[i] != lastLagging_[i]) invalidateFollowers(i, false);
+  }
+  auto reachOf = [&](int j) {
+    // A profile must see a limit as far ahead as it needs to brake from the speed it may reach
+    // in this step; a robot at rest that would start must see it too, or it creeps on.
+    const double fastest = robots_[j].rate + accel * (t1 - t0);
+    return profile ? std::max(freeEnd_[j],
+                              robots_[j].s + fastest * (fastest / (2.0 * accel) + 2.0 * (t1 - t0)))
+                   : freeEnd_[j];
+  };
+  auto moving = [&](int j) { return freeEnd_[j] > robots_[j].s && graph_.path(j).segments() > 0; };
+  auto bind = [&](int j) {
+    bindFollower(j, reachOf(j), slack, cached);
+    if (bound_[j] < freeEnd_[j] && !lagging_[j]) {
+      lagging_[j] = 1;
+      invalidateFollowers(j, true);
+    }
+  };
+  if (anyLagging) {
+    queue_.clear();
     for (int j = 0; j < n; ++j) {
-      const double s = robots_[j].s;
-      const ProgressPath& p = graph_.path(j);
-      // A profile must see a limit as far ahead as it needs to brake from the speed it may reach
-      // in this step; a robot at rest that would start must see it too, or it creeps on.
-      const double fastest = robots_[j].rate + accel * (t1 - t0);
-      const double reach =
-          profile ? std::max(freeEnd_[j], s + fastest * (fastest / (2.0 * accel) + 2.0 * (t1 - t0)))
-                  : freeEnd_[j];
-      if (!(freeEnd_[j] > s) || p.segments() == 0) continue;
-      double bound = kInfinity;
-      int by = -1;
-      const int last = p.stretchOf(p.segmentAt(std::max(reach, freeEnd_[j])));
-      for (int k = p.stretchOf(p.segmentAt(s)); k <= last; ++k) {
-        for (int idx : graph_.following(j, k)) {
-          const Dependency& d = graph_.dependencies()[idx];
-          if (!lagging_[d.leader]) continue;
-          // A body off its reference may be anywhere within its slack of it.
-          const double margin = slackOf(d.leader) + slackOf(j);
-          const double c =
-              graph_.criticalPoint(d, robots_[d.leader].s - slackOf(d.leader), margin) - slackOf(j);
-          if (c < bound) {
-            bound = c;
-            by = d.leader;
-          }
-        }
-      }
-      bound_[j] = std::max(bound, s);
-      boundBy_[j] = by;
-      if (bound_[j] < freeEnd_[j] && !lagging_[j]) {
-        lagging_[j] = 1;
-        changed = true;
-      }
+      if (!moving(j)) continue;
+      // The limit found earlier still holds and lies beyond this step's motion.
+      if (cached && cacheValid_[j] && freeEnd_[j] <= cacheBound_[j] && freeEnd_[j] < cacheEnd_[j])
+        continue;
+      bind(j);
+    }
+    while (!queue_.empty()) {
+      const int j = queue_.back();
+      queue_.pop_back();
+      if (!cacheValid_[j] && moving(j)) bind(j);
     }
   }
-  bool moved = false, waiting = false;
+  lastLagging_ = lagging_;
+  bool moved = false;
+  done_ = true;
   for (int i = 0; i < n; ++i) {
     Robot& r = robots_[i];
     const double before = r.s;
     const bool bound = profile ? bound_[i] < kInfinity : bound_[i] < freeEnd_[i];
-    if (!bound) {
+    if (onPiece_[i] && !bound) {
+      // On one piece of its plan: the knot at the end of the step is pushed only when the robot
+      // leaves the piece (or the run ends), since the knots in between would merge anyway.
+      r.s = freeEnd_[i];
+      knotPending_[i] = 1;
+      openHold_[i] = -1;
+    } else if (knotPending_[i]) {
+      pushKnot(i, t0, before);
+      knotPending_[i] = 0;
+    }
+    if (onPiece_[i] && !bound) {
+      // Done above.
+    } else if (!bound) {
       r = free_[i];
       if (profile) pushKnot(i, t1, r.s);
       for (const Knot& k : freeKnots_[i]) pushKnot(i, k.t, k.s);
@@ -311,10 +422,10 @@ void OrderedExecutor::step(double t0, double t1, const std::vector<double>& slac
       pushKnot(i, t1, r.s);
       recordHold(i, boundBy_[i], t0, t1,
                  (t1 - t0) * (1.0 - (r.s - before) / (freeEnd_[i] - before)));
-    } else if (freeKnots_[i].size() == 1) {
+    } else if (onPiece_[i] || freeKnots_[i].size() == 1) {
       // One straight piece: drive to the limit over the whole step rather than rush and wait, so
       // that a robot following a delayed leader moves smoothly behind it.
-      r = free_[i];
+      if (!onPiece_[i]) r = free_[i];
       r.s = bound_[i];
       pushKnot(i, t1, r.s);
       recordHold(i, boundBy_[i], t0, t1,
@@ -329,18 +440,19 @@ void OrderedExecutor::step(double t0, double t1, const std::vector<double>& slac
       for (auto it = step.rbegin(); it != step.rend() && it->s == r.s; ++it) from = it->t;
       recordHold(i, boundBy_[i], from, t1, t1 - from);
     }
-    if (r.s != before) moved = true;
-    if (t1 < r.pausedUntil || (r.s < graph_.path(i).length() && !wantsToLeave(i, r, t1)))
-      waiting = true;
+    if (r.s != before) {
+      moved = true;
+      position_[i] = graph_.path(i).position(r.s, positionHint_[i]);
+    }
+    done_ = done_ && reached(i) && r.rate == 0.0;
   }
-  stuckFor_ = (moved || waiting || done()) ? 0.0 : stuckFor_ + (t1 - t0);
-}
-
-bool OrderedExecutor::done() const {
-  for (int i = 0; i < graph_.robots(); ++i) {
-    if (!reached(i) || robots_[i].rate != 0.0) return false;
+  lastTime_ = t1;
+  bool waiting = false;
+  for (int i = 0; i < n && !moved && !waiting; ++i) {
+    Robot& r = robots_[i];
+    waiting = t1 < r.pausedUntil || (r.s < graph_.path(i).length() && !wantsToLeave(i, r, t1));
   }
-  return true;
+  stuckFor_ = (moved || waiting || done_) ? 0.0 : stuckFor_ + (t1 - t0);
 }
 
 bool OrderedExecutor::reached(int robot) const {
@@ -350,7 +462,12 @@ bool OrderedExecutor::reached(int robot) const {
 std::vector<Trajectory> OrderedExecutor::executed() const {
   std::vector<Trajectory> out(graph_.robots());
   for (int i = 0; i < graph_.robots(); ++i) {
-    for (const Knot& k : knots_[i]) out[i].points.push_back({k.t, graph_.path(i).position(k.s)});
+    // The knot at the end of the last step, which a robot on its plan has not pushed.
+    std::vector<Knot> knots = knots_[i];
+    std::size_t hint = knotHint_[i];
+    if (knotPending_[i]) mergeKnot(knots, graph_.path(i), hint, lastTime_, robots_[i].s);
+    std::size_t at = 0;
+    for (const Knot& k : knots) out[i].points.push_back({k.t, graph_.path(i).position(k.s, at)});
   }
   return out;
 }

@@ -38,9 +38,9 @@ class OrderedExecutor {
   // Advances every robot from t0 to t1. slack[i] (physical mode: how far robot i's body is from
   // its reference) widens the holds; empty for none.
   void step(double t0, double t1, const std::vector<double>& slack);
-  Vec2 position(int robot) const { return graph_.path(robot).position(robots_[robot].s); }
+  Vec2 position(int robot) const { return position_[robot]; }
   // Every robot at its goal and at rest.
-  bool done() const;
+  bool done() const { return done_; }
   // No robot has moved for `quiet` seconds while none was stalled or waiting for its schedule.
   bool stuck() const { return stuckFor_ > kStuckSeconds; }
 
@@ -64,6 +64,8 @@ class OrderedExecutor {
     std::size_t nextDelay = 0;
     double held = 0.0;
     double arrival = 0.0;
+    // Cursors into the robot's schedule (by time, by progress) and path (see PlannedProgress).
+    std::size_t timeHint = 0, progressHint = 0, segmentHint = 0;
   };
 
   // Exact motion over [t0, t1] of robot i from state r, never beyond limit; appends knots to out
@@ -74,8 +76,16 @@ class OrderedExecutor {
   // Physical mode: a profile with bounded acceleration and speed, braking for the next stop.
   void advanceProfile(int i, Robot& r, double t0, double t1, double limit, double slack,
                       bool& wanted) const;
-  bool wantsToLeave(int i, const Robot& r, double t) const;
+  bool wantsToLeave(int i, Robot& r, double t) const;
+  // The motion over [t0, t1] of a robot exactly on its schedule on one linear piece, with no
+  // stall, delay or knot of the plan in the step (most robots, most steps): its progress at t1.
+  bool advanceOnPiece(int i, Robot& r, double t0, double t1, double& s1) const;
+  // Sets bound_[j] and boundBy_[j] from the dependencies of robot j's stretches between its
+  // progress and `reach` whose leaders lag; with `cached` also the cache for later steps.
+  void bindFollower(int j, double reach, const std::vector<double>& slack, bool cached);
   void pushKnot(int i, double t, double s);
+  static void mergeKnot(std::vector<Knot>& knots, const ProgressPath& path, std::size_t& hint,
+                        double t, double s);
   // Robot was held by leader over [from, to] and lost `lost` seconds of driving by it.
   void recordHold(int robot, int leader, double from, double to, double lost);
 
@@ -94,6 +104,23 @@ class OrderedExecutor {
   std::vector<std::vector<Knot>> freeKnots_;
   std::vector<int> boundBy_;
   std::vector<char> lagging_;
+  std::vector<char> onPiece_;      // the robot's free motion came from advanceOnPiece
+  std::vector<char> knotPending_;  // its knot at the end of the last step is still to push
+  std::vector<Vec2> position_;
+  std::vector<std::size_t> positionHint_, knotHint_;
+  bool done_ = false;
+  double lastTime_ = 0.0;  // the end of the last step
+  // The followers of each robot (any of its dependencies): followers_[followerStart_[i] ..
+  // followerStart_[i + 1]).
+  std::vector<int> followerStart_, followers_;
+  // Detect mode: a robot's limit only grows while its leaders move on, so a lower bound found
+  // once holds until one of its leaders starts or stops lagging (cacheValid_ cleared) or it drives
+  // beyond the stretches it was computed for (cacheEnd_). minCritical_ per dependency: its
+  // critical point with the leader at the start of its stretch, the lowest it can be (NaN until
+  // needed).
+  std::vector<double> cacheBound_, cacheEnd_, minCritical_;
+  std::vector<char> cacheValid_, lastLagging_;
+  std::vector<int> queue_;
 };
 
 }  // namespace wfsim::sim

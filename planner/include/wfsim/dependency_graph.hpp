@@ -38,9 +38,19 @@ class ProgressPath {
   // The planned speed on segment m.
   double speed(int m) const { return speed_[m]; }
   // The segment s lies on: at a vertex the one leaving it; the last one at the end.
-  int segmentAt(double s) const;
+  int segmentAt(double s) const {
+    std::size_t hint = 0;
+    return segmentAt(s, hint);
+  }
   // Exact at the vertices.
-  Vec2 position(double s) const;
+  Vec2 position(double s) const {
+    std::size_t hint = 0;
+    return position(s, hint);
+  }
+  // The same with a cursor: hint is the answer to an earlier query, so a caller whose progress
+  // only grows finds the segment in amortised O(1); any hint gives the same answer.
+  int segmentAt(double s, std::size_t& hint) const;
+  Vec2 position(double s, std::size_t& hint) const;
 
   int stretches() const { return static_cast<int>(firstOfStretch_.size()) - 1; }
   int stretchOf(int segment) const { return stretchOfSegment_[segment]; }
@@ -62,14 +72,36 @@ class PlannedProgress {
   PlannedProgress() = default;
   PlannedProgress(const Trajectory& trajectory, const ProgressPath& path);
 
-  double at(double t) const;
+  // Each lookup by time (at, nextKnotAfter, timeAt) may be given a cursor, the one by progress
+  // (depart) another: an earlier answer, so that a caller whose time or progress only grows
+  // finds its piece in amortised O(1). Any cursor gives the same answer as none.
+  double at(double t) const {
+    std::size_t hint = 0;
+    return at(t, hint);
+  }
+  double at(double t, std::size_t& timeHint) const;
   // The first and the last time the plan is at progress s (kInfinity after the goal is reached).
   double arrive(double s) const;
-  double depart(double s) const;
+  double depart(double s) const {
+    std::size_t hint = 0;
+    return depart(s, hint);
+  }
+  double depart(double s, std::size_t& progressHint) const;
   // The first knot time strictly after t, or kInfinity.
-  double nextKnotAfter(double t) const;
+  double nextKnotAfter(double t) const {
+    std::size_t hint = 0;
+    return nextKnotAfter(t, hint);
+  }
+  double nextKnotAfter(double t, std::size_t& timeHint) const;
   // The time progress reaches s on the piece that holds t (s between the piece's ends).
-  double timeAt(double s, double t) const;
+  double timeAt(double s, double t) const {
+    std::size_t hint = 0;
+    return timeAt(s, t, hint);
+  }
+  double timeAt(double s, double t, std::size_t& timeHint) const;
+  // When [t0, t1] lies strictly inside one linear piece (t_a < t0 and t1 < t_b, or after the last
+  // knot), sets s0 = at(t0) and s1 = at(t1), bit for bit, and returns true.
+  bool withinPiece(double t0, double t1, std::size_t& timeHint, double& s0, double& s1) const;
   // The same knots with every time multiplied by factor.
   PlannedProgress scaled(double factor) const;
   double arrival() const;  // when the plan reaches the end of the path for the last time

@@ -8,6 +8,23 @@
 
 namespace wfsim {
 
+namespace {
+
+// std::upper_bound(v, x) as an index, searched from hint (the answer to an earlier query): a few
+// steps forward, then a binary search; the same answer whatever the hint.
+std::size_t upperFrom(const std::vector<double>& v, double x, std::size_t& hint) {
+  std::size_t i = std::min(hint, v.size());
+  if (i > 0 && v[i - 1] > x) i = 0;  // the query went back
+  for (int k = 0; k < 4 && i < v.size() && v[i] <= x; ++k) ++i;
+  if (i < v.size() && v[i] <= x)
+    i = static_cast<std::size_t>(
+        std::upper_bound(v.begin() + static_cast<std::ptrdiff_t>(i), v.end(), x) - v.begin());
+  hint = i;
+  return i;
+}
+
+}  // namespace
+
 ProgressPath::ProgressPath(const Trajectory& trajectory) {
   const auto& pts = trajectory.points;
   if (pts.empty()) {
@@ -34,17 +51,16 @@ ProgressPath::ProgressPath(const Trajectory& trajectory) {
   if (!speed_.empty()) firstOfStretch_.push_back(static_cast<int>(speed_.size()));
 }
 
-int ProgressPath::segmentAt(double s) const {
+int ProgressPath::segmentAt(double s, std::size_t& hint) const {
   if (speed_.empty()) return -1;
-  const auto it = std::upper_bound(at_.begin(), at_.end(), s);
-  const int m = static_cast<int>(it - at_.begin()) - 1;
+  const int m = static_cast<int>(upperFrom(at_, s, hint)) - 1;
   return std::clamp(m, 0, segments() - 1);
 }
 
-Vec2 ProgressPath::position(double s) const {
+Vec2 ProgressPath::position(double s, std::size_t& hint) const {
   if (speed_.empty() || s <= 0.0) return vertices_.front();
   if (s >= length()) return vertices_.back();
-  const int m = segmentAt(s);
+  const int m = segmentAt(s, hint);
   if (s == at_[m]) return vertices_[m];
   const double f = (s - at_[m]) / (at_[m + 1] - at_[m]);
   return vertices_[m] + (vertices_[m + 1] - vertices_[m]) * f;
@@ -64,13 +80,30 @@ PlannedProgress::PlannedProgress(const Trajectory& trajectory, const ProgressPat
   }
 }
 
-double PlannedProgress::at(double t) const {
+double PlannedProgress::at(double t, std::size_t& timeHint) const {
   if (t <= t_.front()) return s_.front();
   if (t >= t_.back()) return s_.back();
-  const auto it = std::upper_bound(t_.begin(), t_.end(), t);
-  const std::size_t b = static_cast<std::size_t>(it - t_.begin()), a = b - 1;
+  const std::size_t b = upperFrom(t_, t, timeHint), a = b - 1;
   if (s_[a] == s_[b]) return s_[a];
   return s_[a] + (s_[b] - s_[a]) * ((t - t_[a]) / (t_[b] - t_[a]));
+}
+
+bool PlannedProgress::withinPiece(double t0, double t1, std::size_t& timeHint, double& s0,
+                                  double& s1) const {
+  if (t0 <= t_.front()) return false;
+  if (t0 >= t_.back()) {
+    s0 = s1 = s_.back();
+    return t_.back() < t0;
+  }
+  const std::size_t b = upperFrom(t_, t0, timeHint), a = b - 1;
+  if (!(t_[a] < t0 && t1 < t_[b])) return false;
+  if (s_[a] == s_[b]) {
+    s0 = s1 = s_[a];
+  } else {
+    s0 = s_[a] + (s_[b] - s_[a]) * ((t0 - t_[a]) / (t_[b] - t_[a]));
+    s1 = s_[a] + (s_[b] - s_[a]) * ((t1 - t_[a]) / (t_[b] - t_[a]));
+  }
+  return true;
 }
 
 double PlannedProgress::arrive(double s) const {
@@ -82,24 +115,23 @@ double PlannedProgress::arrive(double s) const {
   return t_[a] + (t_[b] - t_[a]) * ((s - s_[a]) / (s_[b] - s_[a]));
 }
 
-double PlannedProgress::depart(double s) const {
-  const auto it = std::upper_bound(s_.begin(), s_.end(), s);
-  if (it == s_.end()) return kInfinity;
-  const std::size_t b = static_cast<std::size_t>(it - s_.begin());
+double PlannedProgress::depart(double s, std::size_t& progressHint) const {
+  const std::size_t b = upperFrom(s_, s, progressHint);
+  if (b == s_.size()) return kInfinity;
   if (b == 0) return t_.front();
   const std::size_t a = b - 1;
   return t_[a] + (t_[b] - t_[a]) * ((s - s_[a]) / (s_[b] - s_[a]));
 }
 
-double PlannedProgress::nextKnotAfter(double t) const {
-  const auto it = std::upper_bound(t_.begin(), t_.end(), t);
-  return it == t_.end() ? kInfinity : *it;
+double PlannedProgress::nextKnotAfter(double t, std::size_t& timeHint) const {
+  const std::size_t b = upperFrom(t_, t, timeHint);
+  return b == t_.size() ? kInfinity : t_[b];
 }
 
-double PlannedProgress::timeAt(double s, double t) const {
-  const auto it = std::upper_bound(t_.begin(), t_.end(), t);
-  if (it == t_.begin() || it == t_.end()) return t;
-  const std::size_t b = static_cast<std::size_t>(it - t_.begin()), a = b - 1;
+double PlannedProgress::timeAt(double s, double t, std::size_t& timeHint) const {
+  const std::size_t b = upperFrom(t_, t, timeHint);
+  if (b == 0 || b == t_.size()) return t;
+  const std::size_t a = b - 1;
   if (s_[b] == s_[a]) return t;
   return t_[a] + (t_[b] - t_[a]) * ((s - s_[a]) / (s_[b] - s_[a]));
 }
