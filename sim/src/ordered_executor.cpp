@@ -66,17 +66,26 @@ bool OrderedExecutor::wantsToLeave(int i, Robot& r, double t) const {
 }
 
 bool OrderedExecutor::advanceOnPiece(int i, Robot& r, double t0, double t1, double& s1) const {
+  // Followed the same piece last step (so r.s is exactly on it at t0) and nothing is due.
+  if (knotPending_[i] && t0 == lastTime_ && t1 < r.pieceUntil) {
+    s1 = r.piece.at(t1);
+    return true;
+  }
   const RobotDisturbance& d = dist_[i];
   if (d.factor != 1.0 || t0 < r.pausedUntil) return false;
-  if (r.nextDelay < d.delays.size() && d.delays[r.nextDelay].at < t1) return false;
-  double s0;
-  if (!own_[i].withinPiece(t0, t1, r.timeHint, s0, s1) || r.s != s0) return false;
+  const double nextDelay = r.nextDelay < d.delays.size() ? d.delays[r.nextDelay].at : kInfinity;
+  if (nextDelay < t1) return false;
+  const std::optional<PlannedProgress::Piece> piece = own_[i].pieceHolding(t0, t1, r.timeHint);
+  if (!piece || r.s != piece->at(t0)) return false;
   // Moving from a vertex (rounding can leave it there just after the knot): a stall may be due.
-  if (s1 != s0) {
+  if (piece->s1 != piece->s0) {
     const ProgressPath& path = graph_.path(i);
     const int m = path.segmentAt(r.s, r.segmentHint);
     if (r.s == path.start(m) && m >= r.nextStall) return false;
   }
+  r.piece = *piece;
+  r.pieceUntil = std::min(piece->t1, nextDelay);
+  s1 = piece->at(t1);
   return true;
 }
 
@@ -321,18 +330,33 @@ void OrderedExecutor::step(double t0, double t1, const std::vector<double>& slac
   const int n = graph_.robots();
   const bool profile = limits_.active();
   freeEnd_.resize(n);
-  bound_.assign(n, kInfinity);
-  boundBy_.assign(n, -1);
-  lagging_.assign(n, 0);
-  onPiece_.assign(n, 0);
+  bound_.resize(n);
+  boundBy_.resize(n);
+  lagging_.resize(n);
+  onPiece_.resize(n);
   free_.resize(n);
   freeKnots_.resize(n);
   auto slackOf = [&](int i) { return slack.empty() ? 0.0 : slack[i]; };
   const double accel = limits_.maxAccel > 0.0 ? kProfileShare * limits_.maxAccel : kInfinity;
+  // Only leaders behind their schedule bound their followers; a robot they bind falls behind
+  // in turn, and its followers are looked at again (a worklist, to the same fixed point as
+  // passes over every robot). With every robot on its schedule nothing binds.
+  const bool cached = slack.empty() && !profile;
+  auto invalidateFollowers = [&](int i, bool enqueue) {
+    for (int q = followerStart_[i]; q < followerStart_[i + 1]; ++q) {
+      cacheValid_[followers_[q]] = 0;
+      if (enqueue) queue_.push_back(followers_[q]);
+    }
+  };
+  bool anyLagging = false;
   // Each robot's motion as if nothing held it; kept, since most robots are not held.
   for (int i = 0; i < n; ++i) {
-    if (!profile && advanceOnPiece(i, robots_[i], t0, t1, freeEnd_[i])) {
-      onPiece_[i] = 1;
+    bound_[i] = kInfinity;
+    boundBy_[i] = -1;
+    onPiece_[i] = !profile && advanceOnPiece(i, robots_[i], t0, t1, freeEnd_[i]);
+    if (onPiece_[i]) {
+      lagging_[i] = 0;
+      if (lastLagging_[i]) invalidateFollowers(i, false);
       continue;
     }
     free_[i] = robots_[i];
@@ -345,19 +369,6 @@ void OrderedExecutor::step(double t0, double t1, const std::vector<double>& slac
       lagging_[i] = !advanceExact(i, free_[i], t0, t1, kInfinity, &freeKnots_[i], wanted);
     }
     freeEnd_[i] = free_[i].s;
-  }
-  // Only leaders behind their schedule bound their followers; a robot they bind falls behind
-  // in turn, and its followers are looked at again (a worklist, to the same fixed point as
-  // passes over every robot). With every robot on its schedule nothing binds.
-  const bool cached = slack.empty() && !profile;
-  auto invalidateFollowers = [&](int i, bool enqueue) {
-    for (int q = followerStart_[i]; q < followerStart_[i + 1]; ++q) {
-      cacheValid_[followers_[q]] = 0;
-      if (enqueue) queue_.push_back(followers_[q]);
-    }
-  };
-  bool anyLagging = false;
-  for (int i = 0; i < n; ++i) {
     anyLagging = anyLagging || lagging_[i];
     if (lagging_[i] != lastLagging_[i]) invalidateFollowers(i, false);
   }
@@ -392,12 +403,12 @@ void OrderedExecutor::step(double t0, double t1, const std::vector<double>& slac
       if (!cacheValid_[j] && moving(j)) bind(j);
     }
   }
-  lastLagging_ = lagging_;
   bool moved = false;
   done_ = true;
   for (int i = 0; i < n; ++i) {
     Robot& r = robots_[i];
     const double before = r.s;
+    lastLagging_[i] = lagging_[i];
     const bool bound = profile ? bound_[i] < kInfinity : bound_[i] < freeEnd_[i];
     if (onPiece_[i] && !bound) {
       // On one piece of its plan: the knot at the end of the step is pushed only when the robot

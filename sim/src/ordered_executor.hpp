@@ -66,6 +66,9 @@ class OrderedExecutor {
     double arrival = 0.0;
     // Cursors into the robot's schedule (by time, by progress) and path (see PlannedProgress).
     std::size_t timeHint = 0, progressHint = 0, segmentHint = 0;
+    // The plan's piece the robot follows exactly, and until when nothing else can happen.
+    PlannedProgress::Piece piece;
+    double pieceUntil = -kInfinity;
   };
 
   // Exact motion over [t0, t1] of robot i from state r, never beyond limit; appends knots to out

@@ -99,9 +99,15 @@ class PlannedProgress {
     return timeAt(s, t, hint);
   }
   double timeAt(double s, double t, std::size_t& timeHint) const;
-  // When [t0, t1] lies strictly inside one linear piece (t_a < t0 and t1 < t_b, or after the last
-  // knot), sets s0 = at(t0) and s1 = at(t1), bit for bit, and returns true.
-  bool withinPiece(double t0, double t1, std::size_t& timeHint, double& s0, double& s1) const;
+  // One linear piece of the plan, from knot (t0, s0) to knot (t1, s1); after the last knot
+  // t1 = kInfinity and s1 = s0. at() computes exactly what PlannedProgress::at does inside it.
+  struct Piece {
+    double t0 = 0.0, t1 = -kInfinity, s0 = 0.0, s1 = 0.0;
+    double at(double t) const { return s0 == s1 ? s0 : s0 + (s1 - s0) * ((t - t0) / (t1 - t0)); }
+  };
+  // The piece holding [t0, t1] strictly inside it (its first knot before t0, its next after t1),
+  // or nullopt when a knot lies within [t0, t1] or t0 is at or before the first knot.
+  std::optional<Piece> pieceHolding(double t0, double t1, std::size_t& timeHint) const;
   // The same knots with every time multiplied by factor.
   PlannedProgress scaled(double factor) const;
   double arrival() const;  // when the plan reaches the end of the path for the last time

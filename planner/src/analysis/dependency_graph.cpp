@@ -84,26 +84,19 @@ double PlannedProgress::at(double t, std::size_t& timeHint) const {
   if (t <= t_.front()) return s_.front();
   if (t >= t_.back()) return s_.back();
   const std::size_t b = upperFrom(t_, t, timeHint), a = b - 1;
-  if (s_[a] == s_[b]) return s_[a];
-  return s_[a] + (s_[b] - s_[a]) * ((t - t_[a]) / (t_[b] - t_[a]));
+  return Piece{t_[a], t_[b], s_[a], s_[b]}.at(t);
 }
 
-bool PlannedProgress::withinPiece(double t0, double t1, std::size_t& timeHint, double& s0,
-                                  double& s1) const {
-  if (t0 <= t_.front()) return false;
+std::optional<PlannedProgress::Piece> PlannedProgress::pieceHolding(double t0, double t1,
+                                                                    std::size_t& timeHint) const {
+  if (t0 <= t_.front()) return std::nullopt;
   if (t0 >= t_.back()) {
-    s0 = s1 = s_.back();
-    return t_.back() < t0;
+    if (!(t_.back() < t0)) return std::nullopt;
+    return Piece{t_.back(), kInfinity, s_.back(), s_.back()};
   }
   const std::size_t b = upperFrom(t_, t0, timeHint), a = b - 1;
-  if (!(t_[a] < t0 && t1 < t_[b])) return false;
-  if (s_[a] == s_[b]) {
-    s0 = s1 = s_[a];
-  } else {
-    s0 = s_[a] + (s_[b] - s_[a]) * ((t0 - t_[a]) / (t_[b] - t_[a]));
-    s1 = s_[a] + (s_[b] - s_[a]) * ((t1 - t_[a]) / (t_[b] - t_[a]));
-  }
-  return true;
+  if (!(t_[a] < t0 && t1 < t_[b])) return std::nullopt;
+  return Piece{t_[a], t_[b], s_[a], s_[b]};
 }
 
 double PlannedProgress::arrive(double s) const {
