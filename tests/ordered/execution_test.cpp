@@ -119,6 +119,16 @@ TEST(OrderedExecution, UndisturbedRunReproducesEveryPlannersTiming) {
                                for (std::size_t i = 0; i < s.agents.size(); ++i)
                                  EXPECT_NEAR(r.agents[i].arrival, r.agents[i].plannedArrival, 1e-6)
                                      << what << " " << i;
+                               // The executed motion is the plan's (robots on their plan push
+                               // knots only where they leave a piece of it).
+                               const Plan executed = executedReference(plan, r);
+                               for (std::size_t i = 0; i < s.agents.size(); ++i) {
+                                 const Trajectory& want = plan.schedule[i].trajectory;
+                                 const Trajectory& got = executed.schedule[i].trajectory;
+                                 for (double t = 0.0; t <= want.endTime() + 1.0; t += 0.37)
+                                   ASSERT_LT((got.positionAt(t) - want.positionAt(t)).norm(), 1e-6)
+                                       << what << " agent " << i << " t " << t;
+                               }
                              });
 }
 
