@@ -7,11 +7,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/yaml_util.hpp"
 #include "planners.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/lower_bounds.hpp"
 #include "wfsim/rng.hpp"
-#include "wfsim/yaml_util.hpp"
 
 namespace wfsim {
 

@@ -24,7 +24,7 @@ class OsMesaContext final : public OffscreenContext {
   OsMesaContext(int width, int height)
       : width_(width), height_(height), buffer_(static_cast<std::size_t>(width) * height * 4) {
     context_.reset(OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr));
-    if (!context_) throw PlanningError("OSMesa: cannot create an offscreen GL context");
+    if (!context_) throw ToolError("OSMesa: cannot create an offscreen GL context");
     makeCurrent();
     // Row 0 of the buffer is the top of the picture, as in PNG and raw video.
     OSMesaPixelStore(OSMESA_Y_UP, 0);
@@ -42,8 +42,8 @@ class OsMesaContext final : public OffscreenContext {
   void makeCurrent() override {
     if (OSMesaGetCurrentContext() == context_.get()) return;
     if (!OSMesaMakeCurrent(context_.get(), buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
-      throw PlanningError("OSMesa: cannot bind a " + std::to_string(width_) + "x" +
-                          std::to_string(height_) + " buffer");
+      throw ToolError("OSMesa: cannot bind a " + std::to_string(width_) + "x" +
+                      std::to_string(height_) + " buffer");
     }
   }
 

@@ -67,9 +67,9 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& out, int width, int heig
     : out_(out), frameBytes_(static_cast<std::size_t>(width) * height * 4) {
   const std::optional<std::filesystem::path> ffmpeg = findOnPath("ffmpeg");
   if (!ffmpeg) {
-    throw PlanningError("ffmpeg was not found on PATH; install ffmpeg to write " +
-                            out.filename().string() + ", or give -o DIR/ for PNG frames",
-                        kExitMissingTool);
+    throw ToolError("ffmpeg was not found on PATH; install ffmpeg to write " +
+                        out.filename().string() + ", or give -o DIR/ for PNG frames",
+                    kExitMissingTool);
   }
   std::string tmp = (out.parent_path() / ("." + out.filename().string() + ".XXXXXX")).string();
   const int tmpFd = ::mkostemp(tmp.data(), O_CLOEXEC);
@@ -82,7 +82,7 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& out, int width, int heig
   if (logFd < 0) {
     ::close(tmpFd);
     std::filesystem::remove(tmp_);
-    throw PlanningError("cannot create a log file for ffmpeg");
+    throw ToolError("cannot create a log file for ffmpeg");
   }
   log_ = log;
   int sockets[2];
@@ -92,7 +92,7 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& out, int width, int heig
     ::close(logFd);
     ::close(tmpFd);
     stop();
-    throw PlanningError("cannot open a pipe to ffmpeg");
+    throw ToolError("cannot open a pipe to ffmpeg");
   }
   fd_ = sockets[0];
   const int buffer = 4 << 20;
@@ -124,7 +124,7 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& out, int width, int heig
   if (rc != 0) {
     pid_ = -1;
     stop();
-    throw PlanningError("cannot start ffmpeg: " + std::string(std::strerror(rc)), kExitMissingTool);
+    throw ToolError("cannot start ffmpeg: " + std::string(std::strerror(rc)), kExitMissingTool);
   }
 }
 
@@ -157,7 +157,7 @@ void VideoEncoder::fail(const std::string& what) {
   pid_ = -1;
   const std::string detail = log_.empty() ? "" : lastLine(log_);
   stop();
-  throw PlanningError("ffmpeg " + what + (detail.empty() ? "" : ": " + detail));
+  throw ToolError("ffmpeg " + what + (detail.empty() ? "" : ": " + detail));
 }
 
 void VideoEncoder::write(const std::uint8_t* rgba) {

@@ -18,7 +18,7 @@ std::optional<std::filesystem::path> findOnPath(const std::string& program);
 
 class VideoEncoder {
  public:
-  // Throws PlanningError(kExitMissingTool) when ffmpeg is missing, InputError when `out` cannot
+  // Throws ToolError(kExitMissingTool) when ffmpeg is missing, InputError when `out` cannot
   // be written. Width and height must be even.
   VideoEncoder(const std::filesystem::path& out, int width, int height, double fps);
   ~VideoEncoder();

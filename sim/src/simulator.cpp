@@ -80,14 +80,6 @@ Vec2 trackingVelocity(const Vec2& to, const Vec2& from, const Vec2& body, double
   return (to - from) / dt + (e > 0.0 ? Vec2(error * (closing / e)) : Vec2::Zero());
 }
 
-}  // namespace
-
-std::string modeName(Mode mode) {
-  return mode == Mode::kDetect ? "detect" : "physical";
-}
-
-namespace {
-
 std::vector<RobotDisturbance> disturbancesOf(const Plan& plan, const SimOptions& o) {
   const int n = static_cast<int>(plan.schedule.size());
   std::vector<RobotDisturbance> out(n);
@@ -117,10 +109,6 @@ void checkExecution(const SimOptions& o) {
 }
 
 }  // namespace
-
-std::string executionName(Execution execution) {
-  return execution == Execution::kTimed ? "timed" : "ordered";
-}
 
 SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions& options) {
   checkOptions(options);

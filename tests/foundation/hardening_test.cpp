@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <fstream>
 #include <sstream>
 
 #include "run_planner.hpp"
@@ -321,6 +323,54 @@ TEST(Hardening, ScenRowsAndMapOverrideCarryOver) {
   r = testing::runWfsim("simulate " + scen + " " + plan + " --map " + map);
   EXPECT_EQ(r.exitCode, 0) << r.out;
   r = testing::runWfsim("check-wfi " + scen + " --map " + map + " --agents 1");
+  EXPECT_EQ(r.exitCode, 0) << r.out;
+}
+
+// A plan records its scenario and how many of its agents: validate, simulate and render of a
+// .scen's first rows need no --agents, and one that contradicts the record is refused (exit 2).
+TEST(Hardening, PlanRecordsItsSourceRows) {
+  testing::TempDir dir;
+  const std::string map = (testing::sourceDir() / "scenarios" / "warehouse-70x46.map").string();
+  auto r = testing::runWfsim("generate --map " + map + " --agents 12 --seed 5 -o " +
+                             (dir / "s.yaml").string());
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const Scenario s = loadScenario(dir / "s.yaml");
+  {
+    std::ofstream scen(dir / "s.scen");
+    scen << "version 1\n";
+    for (const Agent& a : s.agents) {
+      scen << "0\t" << map << "\t70\t46\t" << a.start.x << "\t" << a.start.y << "\t" << a.goal.x
+           << "\t" << a.goal.y << "\t1\n";
+    }
+  }
+  const std::string files = (dir / "s.scen").string() + " " + (dir / "p.yaml").string();
+  r = testing::runWfsim("plan " + (dir / "s.scen").string() + " --agents 10 --algo c-repair -o " +
+                        (dir / "p.yaml").string());
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_EQ(readPlanFile(dir / "p.yaml").source.agents, 10);
+  r = testing::runWfsim("validate " + files);
+  EXPECT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("valid: 10 agents"), std::string::npos) << r.out;
+  r = testing::runWfsim("simulate " + files + " --execution ordered --executed-plan " +
+                        (dir / "e.yaml").string());
+  EXPECT_EQ(r.exitCode, 0) << r.out;
+  r = testing::runWfsim("render " + files + " --at 5 --size 160x90 -o " +
+                        (dir / "still.png").string());
+  EXPECT_EQ(r.exitCode, 0) << r.out;
+  // The executed plan records the same rows.
+  r = testing::runWfsim("validate " + (dir / "s.scen").string() + " " + (dir / "e.yaml").string());
+  EXPECT_EQ(r.exitCode, 0) << r.out;
+  r = testing::runWfsim("validate " + files + " --agents 12");
+  EXPECT_EQ(r.exitCode, 2) << r.out;
+  EXPECT_NE(r.out.find("p.yaml: source.agents records 10 agents, but --agents asks for 12"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  // A plan file from before the record keeps working.
+  Plan old = readPlanFile(dir / "p.yaml");
+  old.source = {};
+  writePlanFile(dir / "p.yaml", old);
+  r = testing::runWfsim("validate " + files);
   EXPECT_EQ(r.exitCode, 0) << r.out;
 }
 

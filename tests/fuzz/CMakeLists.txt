@@ -15,7 +15,6 @@ endif()
 
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
-find_package(box2d REQUIRED)
 
 set(root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 set(sanitize -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
@@ -26,26 +25,19 @@ add_library(fuzz_readers STATIC
   ${root}/planner/src/io/input_file.cpp
   ${root}/planner/src/io/scenario.cpp
   ${root}/planner/src/io/plan.cpp
+  ${root}/planner/src/io/schedule_lines.cpp
+  ${root}/planner/src/io/sim_result.cpp
   ${root}/planner/src/model/trajectory.cpp
   ${root}/planner/src/analysis/lower_bounds.cpp
   ${root}/planner/src/discrete/grid_graph.cpp)
-target_include_directories(fuzz_readers PUBLIC ${root}/planner/include PRIVATE ${root}/planner/src)
+# planner/src too: the plan target compares the schedule's line reader with yaml-cpp alone.
+target_include_directories(fuzz_readers PUBLIC ${root}/planner/include ${root}/planner/src)
 target_link_libraries(fuzz_readers PUBLIC Eigen3::Eigen yaml-cpp)
 target_compile_options(fuzz_readers PUBLIC ${sanitize} -fsanitize=fuzzer-no-link -O1 -g)
 target_link_options(fuzz_readers PUBLIC ${sanitize})
-
-# The simulation result reader lives with the simulator, which needs Box2D and the geometry of
-# the planner library to link.
-file(GLOB sim_sources ${root}/sim/src/*.cpp)
-add_library(fuzz_sim STATIC ${sim_sources} ${root}/planner/src/geometry/collision.cpp
-  ${root}/planner/src/search/grid_search.cpp ${root}/planner/src/analysis/dependency_graph.cpp
-  ${root}/planner/src/index/motion_index.cpp)
-target_include_directories(fuzz_sim PUBLIC ${root}/sim/include PRIVATE ${root}/sim/src ${root}/planner/src)
-target_link_libraries(fuzz_sim PUBLIC fuzz_readers box2d::box2d)
 
 foreach(target map scen scenario_yaml plan_yaml sim_result)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE fuzz_readers)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
-target_link_libraries(fuzz_sim_result PRIVATE fuzz_sim)

@@ -1,9 +1,11 @@
 // Plan YAML reader: an accepted plan is written and read back with the same names, waypoints and
-// statistics.
+// statistics; and the schedule's line reader agrees with yaml-cpp alone on every input, the
+// input itself and what the writer makes of it (the same plan, or the same message).
 #include <cmath>
 #include <sstream>
 
 #include "fuzz_util.hpp"
+#include "io/schedule_lines.hpp"
 #include "wfsim/plan.hpp"
 
 namespace {
@@ -33,14 +35,37 @@ bool sameStats(const Statistics& a, const Statistics& b) {
   return true;
 }
 
+// A reading as text: the plan as written (numbers exact), or the refusal's message.
+std::string readingOf(const std::string& text, bool treeOnly) {
+  try {
+    const wfsim::Plan p = treeOnly ? wfsim::parsePlanYamlTree(text, "fuzz-plan.yaml")
+                                   : wfsim::parsePlanYaml(text, "fuzz-plan.yaml");
+    std::ostringstream out;
+    out << p.source.scenario << "\n" << p.source.agents << "\n";
+    wfsim::writePlanYaml(out, p);
+    return out.str();
+  } catch (const wfsim::InputError& e) {
+    return std::string("refused: ") + e.what();
+  }
+}
+
+void sameAsTree(const std::string& text) {
+  const std::string fast = readingOf(text, false);
+  if (fast != readingOf(text, true))
+    wfsim::fuzz::roundTripBroken("the line reader and yaml-cpp differ; line reader:\n" + fast,
+                                 text);
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace wfsim;
+  sameAsTree(fuzz::text(data, size));
   fuzz::acceptOrRefuse([&] {
     const Plan plan = parsePlanYaml(fuzz::text(data, size), "fuzz-plan.yaml");
     std::ostringstream out;
     writePlanYaml(out, plan);
+    sameAsTree(out.str());
     Plan back;
     try {
       back = parsePlanYaml(out.str(), "written-plan.yaml");

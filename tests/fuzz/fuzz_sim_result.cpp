@@ -1,13 +1,13 @@
-// Simulation result reader (sim/src/result_io.cpp), for a fixed two-agent scenario: an accepted
-// result is written and read back with the same counts, contacts and faults. The reader takes a
-// file, so each input goes through one temporary file of this process.
+// Simulation result reader (planner/src/io/sim_result.cpp), for a fixed two-agent scenario: an
+// accepted result is written and read back with the same counts, contacts and faults. The reader
+// takes a file, so each input goes through one temporary file of this process.
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "fuzz_util.hpp"
-#include "wfsim/sim/simulator.hpp"
+#include "wfsim/sim_result.hpp"
 
 namespace {
 

@@ -35,10 +35,12 @@ void addDemoCommand(CLI::App& app, Registry& registry) {
 
     Evaluation run = runPlanner(opt->algo, s);
     if (!run.status.solved()) {
-      throw PlanningError(scenarioPath + ": " + opt->algo + " failed: " + run.status.message,
-                          exitCodeOf(run.status.kind));
+      std::cerr << "wfsim: " << scenarioPath << ": " << opt->algo
+                << " failed: " << run.status.message << "\n";
+      return exitCodeOf(run.status.kind);
     }
-    const Plan& plan = run.plan;
+    Plan& plan = run.plan;
+    plan.source = {scenarioPath, static_cast<int>(s.agents.size())};
     writePlanFile(dir / "plan.yaml", plan);
     std::cout << "plan:     " << opt->algo << ", " << s.agents.size() << " agents in "
               << run.runtime * 1e3 << " ms, flowtime " << plan.stats.number("flowtime_ratio")
@@ -66,7 +68,7 @@ void addDemoCommand(CLI::App& app, Registry& registry) {
               << ", still at t = " << stillAt << " -> " << (dir / "demo.png").string() << "\n";
     const int contacts = result.robotContacts + result.wallContacts;
     std::cout << "contacts: " << contacts << "\n";
-    return report.valid() && contacts == 0 ? kExitOk : kExitConflict;
+    return static_cast<int>(report.valid() && contacts == 0 ? kExitOk : kExitConflict);
   });
 }
 

@@ -73,7 +73,8 @@ void addLifelongCommand(CLI::App& app, Registry& registry) {
         }
       };
     }
-    const LifelongRun r = runLifelong(s, run);
+    LifelongRun r = runLifelong(s, run);
+    r.plan.source = planSourceOf(opt->input, s);
     if (!opt->output.empty()) {
       std::ostringstream text;
       writeLifelongRun(text, s, r);

@@ -87,7 +87,7 @@ void addPlanCommand(CLI::App& app, Registry& registry) {
         runPlanner(*planner, s, params, opt->timeLimit > 0.0 ? opt->timeLimit : kInfinity);
     Plan& plan = result.plan;
     // The plan names what it was made from, so that validate and simulate take the same rows.
-    plan.stats.set("scenario", opt->input.scenario);
+    plan.source = planSourceOf(opt->input, s);
     if (!result.status.solved()) {
       std::cerr << "wfsim: " << opt->input.scenario << ": " << opt->algo
                 << " failed: " << result.status.message << "\n";

@@ -3,11 +3,11 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "inputs.hpp"
 #include "output_guard.hpp"
-#include "run_files.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/render/renderer.hpp"
-#include "wfsim/sim/simulator.hpp"
+#include "wfsim/sim_result.hpp"
 
 namespace wfsim::cli {
 namespace {

@@ -191,6 +191,7 @@ void addSimulateCommand(CLI::App& app, Registry& registry) {
       executed.stats = Statistics{};
       for (AgentPlan& a : executed.schedule) a.stats = Statistics{};
       fillCommonStatistics(executed, s, "ordered-execution", r.allReached, r.wallTime);
+      executed.source = planSourceOf(opt->input, s);
       writePlanFile(opt->executedPlan, executed);
     }
     std::cout << sim::summaryLine(r) << "\n";

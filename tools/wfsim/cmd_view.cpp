@@ -5,13 +5,13 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "run_files.hpp"
+#include "inputs.hpp"
 #include "viewer_page.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/plan.hpp"
 #include "wfsim/render/frame_state.hpp"
 #include "wfsim/render/style.hpp"
-#include "wfsim/sim/simulator.hpp"
+#include "wfsim/sim_result.hpp"
 
 namespace wfsim::cli {
 namespace {

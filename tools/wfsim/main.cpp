@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "wfsim: " << e.what() << "\n";
     return kExitBadInput;
-  } catch (const PlanningError& e) {
+  } catch (const ToolError& e) {
     std::cerr << "wfsim: " << e.what() << "\n";
     return e.exitCode();
   } catch (const std::exception& e) {

@@ -23,10 +23,12 @@ class InputError : public std::runtime_error {
       : std::runtime_error(where.empty() ? problem : where + ": " + problem) {}
 };
 
-// A planner could not produce a plan for a well-posed scenario.
-class PlanningError : public std::runtime_error {
+// A tool or library the command relies on failed, not its input: ffmpeg missing (kExitMissingTool)
+// or failing, no OSMesa context, the YAML emitter. Planners never throw it: a planner that fails
+// returns its status.
+class ToolError : public std::runtime_error {
  public:
-  explicit PlanningError(const std::string& problem, int exitCode = kExitPlanningFailed)
+  explicit ToolError(const std::string& problem, int exitCode = kExitPlanningFailed)
       : std::runtime_error(problem), exitCode_(exitCode) {}
   int exitCode() const { return exitCode_; }
 

@@ -32,7 +32,15 @@ struct AgentPlan {
   Statistics stats;  // optional per-agent figures (waits, shifts, ...)
 };
 
+// What a plan was made from: the scenario file as its producer was given it, and how many of its
+// agents (the first N). Empty and 0 in plan files older than the record.
+struct PlanSource {
+  std::string scenario;
+  int agents = 0;
+};
+
 struct Plan {
+  PlanSource source;
   Statistics stats;
   std::vector<AgentPlan> schedule;
 };

@@ -1,4 +1,4 @@
-#include "wfsim/input_file.hpp"
+#include "io/input_file.hpp"
 
 #include <fstream>
 #include <iterator>

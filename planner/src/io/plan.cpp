@@ -6,12 +6,15 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
+#include <unordered_map>
 
+#include "io/input_file.hpp"
+#include "io/schedule_lines.hpp"
+#include "io/yaml_util.hpp"
 #include "wfsim/errors.hpp"
-#include "wfsim/input_file.hpp"
 #include "wfsim/lower_bounds.hpp"
-#include "wfsim/yaml_util.hpp"
 
 namespace wfsim {
 
@@ -123,6 +126,10 @@ StatValue parseScalar(const YAML::Node& node) {
 }  // namespace
 
 void writePlanYaml(std::ostream& out, const Plan& plan) {
+  if (!plan.source.scenario.empty() || plan.source.agents > 0) {
+    out << "source: {scenario: " << quoteIfNeeded(plan.source.scenario)
+        << ", agents: " << plan.source.agents << "}\n";
+  }
   out << (plan.stats.items().empty() ? "statistics: {}\n" : "statistics:\n");
   writeStats(out, plan.stats, "  ");
   out << (plan.schedule.empty() ? "schedule: {}\n" : "schedule:\n");
@@ -176,50 +183,112 @@ Plan readPlanFile(const std::filesystem::path& path) {
   return parsePlanYaml(readRegularFile(path, yamlutil::kMaxYamlBytes), path.string());
 }
 
-Plan parsePlanYaml(const std::string& yamlText, const std::string& file) {
-  using namespace yamlutil;
-  const YAML::Node root = loadText(yamlText, file);
-  if (!root.IsMap()) throw InputError(file, "the plan is not a YAML mapping");
-  Plan plan;
-  if (const YAML::Node stats = root["statistics"]) {
-    if (!stats.IsMap()) throw InputError(where(file, stats), "'statistics' must be a mapping");
-    for (const auto& kv : stats) {
-      if (!kv.second.IsScalar()) continue;
-      plan.stats.set(keyText(file, kv.first), parseScalar(kv.second));
-    }
+namespace {
+
+using namespace yamlutil;
+
+PlanSource readSource(const std::string& file, const YAML::Node& source) {
+  if (!source.IsMap())
+    throw InputError(where(file, source), "'source' must be a mapping {scenario, agents}");
+  PlanSource out;
+  out.scenario = text(file, require(file, source, "scenario", "source"), "scenario");
+  const YAML::Node agents = require(file, source, "agents", "source");
+  out.agents = integer(file, agents, "source.agents");
+  if (out.agents < 0) throw InputError(where(file, agents), "'source.agents' must be 0 or more");
+  return out;
+}
+
+// The scalar entries of a mapping; others are skipped.
+void readStats(const std::string& file, const YAML::Node& map, Statistics& into) {
+  for (const auto& kv : map) {
+    if (kv.second.IsScalar()) into.set(keyText(file, kv.first), parseScalar(kv.second));
   }
+}
+
+Trajectory readWaypoints(const std::string& file, const YAML::Node& list, const std::string& name) {
+  if (!list.IsSequence() || list.size() == 0) {
+    throw InputError(where(file, list), "agent '" + name + "' needs a non-empty list of {x, y, t}");
+  }
+  Trajectory tr;
+  const std::string ctx = "a waypoint of '" + name + "'";
+  for (const YAML::Node& w : list) {
+    Waypoint p;
+    p.p = Vec2(number(file, require(file, w, "x", ctx), "x"),
+               number(file, require(file, w, "y", ctx), "y"));
+    p.t = number(file, require(file, w, "t", ctx), "t");
+    tr.points.push_back(p);
+  }
+  return tr;
+}
+
+// The schedule; an agent whose waypoint lines were read beforehand (`lines`, may be null) has no
+// value in the tree and takes them. False when not every agent of `lines` was found as a key of
+// the schedule: then the lines were not what they seemed, and the caller reads the whole text.
+bool readSchedule(const std::string& file, const YAML::Node& root, ScheduleLines* lines,
+                  Plan& plan) {
   const YAML::Node schedule = require(file, root, "schedule", "the plan");
   if (!schedule.IsMap())
     throw InputError(where(file, schedule), "'schedule' must map agent names to waypoints");
+  std::size_t taken = 0;
   for (const auto& kv : schedule) {
     AgentPlan a;
     a.name = keyText(file, kv.first);
-    if (!kv.second.IsSequence() || kv.second.size() == 0) {
-      throw InputError(where(file, kv.second),
-                       "agent '" + a.name + "' needs a non-empty list of {x, y, t}");
+    std::vector<Waypoint>* cut = nullptr;
+    if (lines && kv.second.IsNull()) {
+      const auto it = lines->byKeyLine.find(kv.first.Mark().line);
+      if (it != lines->byKeyLine.end()) cut = &it->second;
     }
-    for (const YAML::Node& w : kv.second) {
-      const std::string ctx = "a waypoint of '" + a.name + "'";
-      Waypoint p;
-      p.p = Vec2(number(file, require(file, w, "x", ctx), "x"),
-                 number(file, require(file, w, "y", ctx), "y"));
-      p.t = number(file, require(file, w, "t", ctx), "t");
-      a.trajectory.points.push_back(p);
+    if (cut) {
+      a.trajectory.points = std::move(*cut);
+      ++taken;
+    } else {
+      a.trajectory = readWaypoints(file, kv.second, a.name);
     }
     plan.schedule.push_back(std::move(a));
   }
+  return !lines || taken == lines->byKeyLine.size();
+}
+
+// The plan from its YAML tree (with `lines`, from the text they were cut from); nothing when
+// readSchedule says the text must be read whole.
+std::optional<Plan> planFromTree(const std::string& file, const YAML::Node& root,
+                                 ScheduleLines* lines) {
+  if (!root.IsMap()) throw InputError(file, "the plan is not a YAML mapping");
+  Plan plan;
+  if (const YAML::Node source = root["source"]) plan.source = readSource(file, source);
+  if (const YAML::Node stats = root["statistics"]) {
+    if (!stats.IsMap()) throw InputError(where(file, stats), "'statistics' must be a mapping");
+    readStats(file, stats, plan.stats);
+  }
+  if (!readSchedule(file, root, lines, plan)) return std::nullopt;
   if (const YAML::Node agents = root["agents"]; agents && agents.IsMap()) {
+    std::unordered_map<std::string, std::size_t> index;
+    for (std::size_t i = 0; i < plan.schedule.size(); ++i) index.emplace(plan.schedule[i].name, i);
     for (const auto& kv : agents) {
-      const std::string name = keyText(file, kv.first);
-      auto it = std::find_if(plan.schedule.begin(), plan.schedule.end(),
-                             [&](const AgentPlan& a) { return a.name == name; });
-      if (it == plan.schedule.end() || !kv.second.IsMap()) continue;
-      for (const auto& s : kv.second) {
-        if (s.second.IsScalar()) it->stats.set(keyText(file, s.first), parseScalar(s.second));
-      }
+      const auto it = index.find(keyText(file, kv.first));
+      if (it != index.end() && kv.second.IsMap())
+        readStats(file, kv.second, plan.schedule[it->second].stats);
     }
   }
   return plan;
+}
+
+}  // namespace
+
+Plan parsePlanYamlTree(const std::string& yamlText, const std::string& file) {
+  return *planFromTree(file, loadText(yamlText, file), nullptr);
+}
+
+Plan parsePlanYaml(const std::string& yamlText, const std::string& file) {
+  if (std::optional<ScheduleLines> lines = splitScheduleLines(yamlText)) {
+    try {
+      if (std::optional<Plan> plan = planFromTree(file, loadText(lines->rest, file), &*lines))
+        return std::move(*plan);
+    } catch (const InputError&) {
+      // Refused: the whole text is read below, so that the message is the tree's own.
+    }
+  }
+  return parsePlanYamlTree(yamlText, file);
 }
 
 void matchScheduleToScenario(Plan& plan, const Scenario& scenario, const std::string& where) {

@@ -7,9 +7,9 @@
 #include <set>
 #include <sstream>
 
+#include "io/input_file.hpp"
+#include "io/yaml_util.hpp"
 #include "wfsim/errors.hpp"
-#include "wfsim/input_file.hpp"
-#include "wfsim/yaml_util.hpp"
 
 namespace wfsim {
 

@@ -2,10 +2,10 @@
 
 #include <map>
 
+#include "io/input_file.hpp"
+#include "io/yaml_util.hpp"
 #include "wfsim/errors.hpp"
-#include "wfsim/input_file.hpp"
 #include "wfsim/lifelong.hpp"
-#include "wfsim/yaml_util.hpp"
 
 namespace wfsim {
 

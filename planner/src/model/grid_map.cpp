@@ -5,8 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/input_file.hpp"
 #include "wfsim/errors.hpp"
-#include "wfsim/input_file.hpp"
 
 namespace wfsim {
 

@@ -7,7 +7,7 @@
 #include "wfsim/render/image.hpp"
 #include "wfsim/render/view.hpp"
 #include "wfsim/scenario.hpp"
-#include "wfsim/sim/simulator.hpp"
+#include "wfsim/sim_result.hpp"
 
 namespace wfsim::render {
 

@@ -4,7 +4,7 @@
 
 #include "wfsim/plan.hpp"
 #include "wfsim/scenario.hpp"
-#include "wfsim/sim/simulator.hpp"
+#include "wfsim/sim_result.hpp"
 
 namespace wfsim::render {
 

@@ -20,7 +20,7 @@ class OffscreenContext {
   virtual const std::uint8_t* finishFrame() = 0;
 };
 
-// The OSMesa implementation. Throws PlanningError when no context can be created.
+// The OSMesa implementation. Throws ToolError when no context can be created.
 std::unique_ptr<OffscreenContext> makeOffscreenContext(int width, int height);
 
 }  // namespace wfsim::render

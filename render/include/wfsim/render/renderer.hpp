@@ -7,7 +7,7 @@
 #include "wfsim/plan.hpp"
 #include "wfsim/render/view.hpp"
 #include "wfsim/scenario.hpp"
-#include "wfsim/sim/simulator.hpp"
+#include "wfsim/sim_result.hpp"
 
 namespace wfsim::render {
 
@@ -40,7 +40,7 @@ void renderStill(const Scenario& scenario, const Plan& plan, const sim::SimResul
 // A video: an mp4 through ffmpeg (libx264, yuv420p) when `out` ends in .mp4, or PNG frames
 // frame_000000.png, ... when `out` is a folder (ends with '/' or exists as one; created if
 // needed). The mp4 is written to a temporary file and renamed on success. Throws
-// PlanningError(..., kExitMissingTool) when ffmpeg is not on PATH, InputError on bad options.
+// ToolError(..., kExitMissingTool) when ffmpeg is not on PATH, InputError on bad options.
 RenderSummary renderVideo(const Scenario& scenario, const Plan& plan,
                           const sim::SimResult* contacts, const RenderOptions& options,
                           const std::filesystem::path& out);

@@ -3,43 +3,15 @@
 // Box2D execution of a plan: one dynamic disc body per robot tracks its trajectory; contacts
 // deeper than the tolerance are recorded.
 
-#include <cstdint>
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "wfsim/plan.hpp"
 #include "wfsim/scenario.hpp"
+#include "wfsim/sim_result.hpp"
 
 namespace wfsim::sim {
-
-enum class Mode { kDetect, kPhysical };
-
-// timed: every robot plays its schedule against the clock. ordered: robots keep the plan's order
-// of passage (the dependency graph) and are held instead of colliding.
-enum class Execution { kTimed, kOrdered };
-
-struct Delay {
-  int agent = -1;  // scenario index
-  double at = 0.0;
-  double duration = 0.0;
-};
-
-struct Slowdown {
-  double probability = 0.0;
-  double factor = 1.0;
-  std::uint64_t seed = 1;
-};
-
-// Before each move of its path every robot stalls with this probability for a duration drawn
-// uniformly from [minDuration, maxDuration] (the delay model of MAPF-DP, Ma et al. 2017).
-struct Stalls {
-  double probability = 0.0;
-  double minDuration = 0.0;
-  double maxDuration = 0.0;
-  std::uint64_t seed = 1;
-};
 
 struct SimOptions {
   double hz = 240.0;
@@ -54,97 +26,12 @@ struct SimOptions {
   long long maxSteps = 50'000'000;  // a longer run is refused as bad input rather than hang
 };
 
-struct ContactRecord {
-  double start = 0.0;  // first sample deeper than the tolerance
-  double end = 0.0;    // last sample deeper than the tolerance
-  int a = -1;
-  int b = -1;                    // -1: a wall
-  Cell wallCell{};               // when b == -1
-  Vec2 position = Vec2::Zero();  // contact point at the deepest sample
-  double maxDepth = 0.0;
-};
-
-// A step on which the exact swept test of the step's linear motion and Box2D's samples at its
-// two ends disagree about an overlap deeper than the tolerance.
-struct Disagreement {
-  double t = 0.0;  // start of the step
-  int a = -1;
-  int b = -1;  // -1: a wall
-  Cell wallCell{};
-  bool sweptSaw = false;  // true: the swept test saw an overlap the samples missed
-  double sweptDepth = 0.0;
-  double sampledDepth = 0.0;  // Box2D's depth at the end of the step
-};
-
-// A span of time in which `agent` was held by a dependency on `waitsFor` (ordered execution).
-struct HoldRecord {
-  int agent = -1;
-  int waitsFor = -1;
-  double start = 0.0;
-  double end = 0.0;
-};
-
-// Per robot: when the plan and the execution reached the goal, and how long dependencies held it.
-struct AgentOutcome {
-  double plannedArrival = 0.0;
-  double arrival = 0.0;
-  double held = 0.0;
-  bool reached = true;
-};
-
-struct SimResult {
-  int robotContacts = 0;
-  int wallContacts = 0;
-  std::vector<ContactRecord> contacts;  // by start time
-  double maxTrackingError = 0.0;
-  double simulatedTime = 0.0;
-  double wallTime = 0.0;
-  double cpuTime = 0.0;  // processor time of the run; on a busy machine less than wallTime
-  long long steps = 0;
-  double realTimeFactor = 0.0;
-  int disagreements = 0;                       // steps where the exact swept test and Box2D differ
-  std::vector<Disagreement> disagreementList;  // the first kMaxListedDisagreements
-  Mode mode = Mode::kDetect;
-  double hz = 0.0;
-  double tolerance = 0.0;
-  // The faults the run applied, so that a renderer can draw the motion that was executed.
-  std::vector<Delay> delays;
-  std::optional<Slowdown> slowdown;
-  std::optional<Stalls> stalls;
-  Execution execution = Execution::kTimed;
-  double maxAccel = 0.0;
-  double maxSpeed = 0.0;
-  // What was executed against what was planned.
-  std::vector<AgentOutcome> agents;  // scenario order
-  double plannedFlowtime = 0.0;
-  double plannedMakespan = 0.0;
-  double executedFlowtime = 0.0;
-  double executedMakespan = 0.0;
-  double heldTime = 0.0;  // summed over robots
-  bool allReached = true;
-  long long dependencies = 0;   // ordered: size of the dependency graph
-  double graphBuildTime = 0.0;  // seconds
-  std::vector<HoldRecord> holds;
-  // Ordered: the motion executed (detect mode) or the reference the bodies tracked (physical
-  // mode), per robot in scenario order; empty for timed runs, whose motion is the faulted plan.
-  std::vector<Trajectory> executed;
-};
-
-inline constexpr std::size_t kMaxListedDisagreements = 100;
-
 // The schedule must be in scenario order (matchScheduleToScenario). Throws InputError for bad
 // options or a malformed schedule.
 SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions& options);
 
-void writeSimResultFile(const std::filesystem::path& path, const SimResult& result,
-                        const Scenario& scenario);
-SimResult readSimResultFile(const std::filesystem::path& path, const Scenario& scenario);
-
 // One line: steps, contact counts, tracking error, real-time factor.
 std::string summaryLine(const SimResult& result);
-
-std::string modeName(Mode mode);
-std::string executionName(Execution execution);
 
 // The trajectories the robots of `result`'s run tracked: for an ordered run the executed motion it
 // recorded, for a timed one the plan with the run's faults applied. In detect mode these are the

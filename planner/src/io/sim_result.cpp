@@ -1,12 +1,22 @@
+#include "wfsim/sim_result.hpp"
+
 #include <cmath>
 #include <map>
 #include <sstream>
 
+#include "io/yaml_util.hpp"
 #include "wfsim/errors.hpp"
-#include "wfsim/sim/simulator.hpp"
-#include "wfsim/yaml_util.hpp"
+#include "wfsim/plan.hpp"
 
 namespace wfsim::sim {
+
+std::string modeName(Mode mode) {
+  return mode == Mode::kDetect ? "detect" : "physical";
+}
+
+std::string executionName(Execution execution) {
+  return execution == Execution::kTimed ? "timed" : "ordered";
+}
 
 namespace {
 
@@ -188,7 +198,7 @@ void writeSimResultFile(const std::filesystem::path& path, const SimResult& r,
   }
   out << YAML::EndSeq;
   out << YAML::EndMap;
-  if (!out.good()) throw PlanningError("cannot format the result: " + out.GetLastError());
+  if (!out.good()) throw ToolError("cannot format the result: " + out.GetLastError());
   writeFileAtomically(path, std::string("# wfsim simulate result\n") + out.c_str() + "\n");
 }
 

@@ -16,8 +16,8 @@
 #include <utility>
 #include <vector>
 
+#include "io/input_file.hpp"
 #include "wfsim/errors.hpp"
-#include "wfsim/input_file.hpp"
 
 namespace wfsim::yamlutil {
 
