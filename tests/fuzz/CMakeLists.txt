@@ -33,7 +33,7 @@ add_library(fuzz_readers STATIC
 # planner/src too: the plan target compares the schedule's line reader with yaml-cpp alone.
 target_include_directories(fuzz_readers PUBLIC ${root}/planner/include ${root}/planner/src)
 target_link_libraries(fuzz_readers PUBLIC Eigen3::Eigen yaml-cpp)
-target_compile_options(fuzz_readers PUBLIC ${sanitize} -fsanitize=fuzzer-no-link -O1 -g)
+target_compile_options(fuzz_readers PUBLIC ${sanitize} -fsanitize=fuzzer-no-link -O1 -gline-tables-only)
 target_link_options(fuzz_readers PUBLIC ${sanitize})
 
 foreach(target map scen scenario_yaml plan_yaml sim_result)

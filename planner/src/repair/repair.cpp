@@ -2,8 +2,10 @@
 // agent follows its egocentric path; only the waits along it are chosen, agent by agent.
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <sstream>
+#include <thread>
 
 #include "planners.hpp"
 #include "wait_adjust.hpp"
@@ -20,36 +22,54 @@ struct EgocentricPaths {
   std::string failure;                   // empty when every agent has a path
 };
 
-// Paths that ignore the other agents' motion but treat their starts and goals as blocked.
-EgocentricPaths egocentricPaths(const Scenario& s, bool anyAngle, const Deadline& deadline) {
-  EgocentricPaths out;
-  GridSearch search(s.map);
-  std::vector<std::uint8_t> mask = endpointMask(s, -1);
+// Paths that ignore the other agents' motion but treat their starts and goals as blocked. The
+// searches are independent, so `threads` run them side by side (agent i on thread i % threads),
+// each with its own search and mask: the paths are those of one thread.
+EgocentricPaths egocentricPaths(const Scenario& s, bool anyAngle, int threads,
+                                const Deadline& deadline) {
+  const std::size_t n = s.agents.size();
+  std::vector<std::vector<Cell>> paths(n);
+  std::vector<std::uint8_t> searched(n, 0);
   // The other agents rest at these endpoints as discs: a path may pass them touching.
   double occupantRadius = 0.0;
   for (const Agent& a : s.agents) occupantRadius = std::max(occupantRadius, a.radius);
-  for (std::size_t i = 0; i < s.agents.size(); ++i) {
-    const Agent& a = s.agents[i];
-    mask[s.map.index(a.start)] = 0;
-    mask[s.map.index(a.goal)] = 0;
-    std::vector<Cell> path =
-        anyAngle ? search.thetaStar(a.start, a.goal, a.radius, &mask, occupantRadius)
-                 : search.aStar(a.start, a.goal, &mask);
-    mask[s.map.index(a.start)] = 1;
-    mask[s.map.index(a.goal)] = 1;
-    if (path.empty()) {
-      const WellFormedReport wfi = checkWellFormed(s);
-      out.failure = "agent '" + a.name + "' has no path from " + toString(a.start) + " to " +
-                    toString(a.goal) + " that avoids the other agents' endpoints" +
-                    (wfi.wellFormed ? "" : " (not well-formed: " + wfi.problem + ")");
-      return out;
+  std::atomic<bool> stop{false};
+  auto work = [&](std::size_t first, std::size_t step) {
+    GridSearch search(s.map);
+    std::vector<std::uint8_t> mask = endpointMask(s, -1);
+    for (std::size_t i = first; i < n && !stop; i += step) {
+      const Agent& a = s.agents[i];
+      mask[s.map.index(a.start)] = 0;
+      mask[s.map.index(a.goal)] = 0;
+      paths[i] = anyAngle ? search.thetaStar(a.start, a.goal, a.radius, &mask, occupantRadius)
+                          : search.aStar(a.start, a.goal, &mask);
+      mask[s.map.index(a.start)] = 1;
+      mask[s.map.index(a.goal)] = 1;
+      searched[i] = 1;
+      if (paths[i].empty() || deadline.passed()) stop = true;
     }
-    out.paths.push_back(std::move(path));
-    if (deadline.passed()) {
-      out.failure = "time limit hit during the egocentric searches";
-      return out;
-    }
+  };
+  const std::size_t step = std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(n, 1));
+  {
+    std::vector<std::jthread> helpers;
+    for (std::size_t k = 1; k < step; ++k) helpers.emplace_back(work, k, step);
+    work(0, step);
   }
+  EgocentricPaths out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Agent& a = s.agents[i];
+    if (!searched[i] || !paths[i].empty()) continue;
+    const WellFormedReport wfi = checkWellFormed(s);
+    out.failure = "agent '" + a.name + "' has no path from " + toString(a.start) + " to " +
+                  toString(a.goal) + " that avoids the other agents' endpoints" +
+                  (wfi.wellFormed ? "" : " (not well-formed: " + wfi.problem + ")");
+    return out;
+  }
+  if (deadline.passed()) {  // which also left agents unsearched
+    out.failure = "time limit hit during the egocentric searches";
+    return out;
+  }
+  out.paths = std::move(paths);
   return out;
 }
 
@@ -61,6 +81,7 @@ double moveDuration(const std::vector<Cell>& path, std::size_t k, double speed) 
 Trajectory timedTrajectory(const std::vector<Cell>& path, const std::vector<double>& arrive,
                            const std::vector<double>& depart) {
   Trajectory tr;
+  tr.points.reserve(2 * path.size());
   for (std::size_t k = 0; k < path.size(); ++k) {
     tr.points.push_back({arrive[k], centerOf(path[k])});
     if (k + 1 < path.size() && depart[k] > arrive[k])
@@ -71,12 +92,14 @@ Trajectory timedTrajectory(const std::vector<Cell>& path, const std::vector<doub
 
 constexpr double kTimeEps = 1e-9;
 
-// The index of the safe interval holding t, or -1.
+// The index of the safe interval holding t, or -1. The intervals are sorted and disjoint, so the
+// first whose end reaches t is the only one that can hold it.
 int intervalHolding(const std::vector<Interval>& safe, double t) {
-  for (std::size_t i = 0; i < safe.size(); ++i) {
-    if (t >= safe[i].lo - kTimeEps && t <= safe[i].hi + kTimeEps) return static_cast<int>(i);
-  }
-  return -1;
+  const auto it = std::lower_bound(safe.begin(), safe.end(), t, [](const Interval& iv, double x) {
+    return iv.hi + kTimeEps < x;
+  });
+  if (it == safe.end() || t < it->lo - kTimeEps) return -1;
+  return static_cast<int>(it - safe.begin());
 }
 
 struct RepairCounts {
@@ -89,22 +112,33 @@ struct RepairCounts {
 // Prioritized wait adjustment of one agent's path against the fixed trajectories in `index`.
 class WaitAdjuster {
  public:
-  // The agent stands at path[0] from time `start` (0 for a one-shot plan) on.
+  // The agent stands at path[0] from time `start` (0 for a one-shot plan) on. One adjuster serves
+  // every agent of a plan in turn, so that its buffers are allocated once.
   WaitAdjuster(const MotionIndex& index, double delta, double horizon, double start = 0.0)
       : index_(index), delta_(delta), horizon_(horizon), start_(start) {}
+
+  // No move can be blocked past the time the fixed agents have all come to rest.
+  void setHorizon(double horizon) { horizon_ = horizon; }
 
   // Returns false with `failure` set when no timing exists (never on a well-formed instance).
   bool adjust(const Agent& agent, const std::vector<Cell>& path, Trajectory& out,
               RepairCounts& counts, std::string& failure) {
     const std::size_t m = path.size() - 1;
-    std::vector<double> arrive(m + 1, start_), depart(m + 1, start_), minDepart(m + 1, start_);
-    std::vector<double> duration(m, 0.0);
+    std::vector<double>& arrive = arrive_;
+    std::vector<double>& depart = depart_;
+    std::vector<double>& minDepart = minDepart_;
+    std::vector<double>& duration = duration_;
+    arrive.assign(m + 1, start_);
+    depart.assign(m + 1, start_);
+    minDepart.assign(m + 1, start_);
+    duration.assign(m, 0.0);
     for (std::size_t k = 0; k < m; ++k) duration[k] = moveDuration(path, k, agent.speed);
-    safe_.assign(m + 1, {});
+    if (safe_.size() < m + 1) safe_.resize(m + 1);
     known_.assign(m + 1, 0);
     auto safeAt = [&](std::size_t k) -> const std::vector<Interval>& {
       if (!known_[k]) {
-        safe_[k] = safeIntervals(index_, centerOf(path[k]), agent.radius, start_);
+        safe_[k].clear();
+        appendSafeIntervals(index_, centerOf(path[k]), agent.radius, start_, safe_[k], &scratch_);
         known_[k] = 1;
       }
       return safe_[k];
@@ -155,8 +189,9 @@ class WaitAdjuster {
                           agent.radius)) {
         // Jump to the first free departure, then round up to the delta grid; the result is the
         // same as stepping by delta, without testing every step.
-        const auto freeAt = earliestDeparture(index_, centerOf(path[k]), centerOf(path[k + 1]),
-                                              duration[k], agent.radius, leave, horizon_);
+        const auto freeAt =
+            earliestDeparture(index_, centerOf(path[k]), centerOf(path[k + 1]), duration[k],
+                              agent.radius, leave, horizon_, &scratch_);
         if (!freeAt) {
           failure = "agent '" + agent.name + "': the move " + toString(path[k]) + " -> " +
                     toString(path[k + 1]) + " is blocked forever";
@@ -279,8 +314,11 @@ class WaitAdjuster {
   double delta_;
   double horizon_;
   double start_;
+  // Per path cell: the times and the safe intervals (computed when first needed); reused.
+  std::vector<double> arrive_, depart_, minDepart_, duration_;
   std::vector<std::vector<Interval>> safe_;
   std::vector<std::uint8_t> known_;
+  std::vector<Interval> scratch_;  // the index queries' buffer
 };
 
 class RepairPlanner : public Planner {
@@ -288,8 +326,9 @@ class RepairPlanner : public Planner {
   explicit RepairPlanner(bool anyAngle) : anyAngle_(anyAngle) {}
   std::string name() const override { return anyAngle_ ? "aa-repair" : "c-repair"; }
   std::vector<ParamSpec> parameters() const override {
-    return {realParam("delta", 0.1, 0.0, kInfinity, "Wait increment (seconds)", true),
-            orderParam()};
+    return {realParam("delta", 0.1, 0.0, kInfinity, "Wait increment (seconds)", true), orderParam(),
+            integerParam("threads", 1, 1, 64,
+                         "Threads for the egocentric searches (the plan is the same for any)")};
   }
 
   PlannerResult solve(const Scenario& scenario, const ParamValues& params,
@@ -297,7 +336,8 @@ class RepairPlanner : public Planner {
     const std::vector<int> order =
         priorityOrder(scenario, params.choice<PriorityOrder>("order"), params.seed);
     const double delta = params.real("delta");
-    const EgocentricPaths ego = egocentricPaths(scenario, anyAngle_, deadline);
+    const EgocentricPaths ego =
+        egocentricPaths(scenario, anyAngle_, static_cast<int>(params.integer("threads")), deadline);
     const double searchTime = deadline.elapsed();
     if (!ego.failure.empty()) {
       return failure(deadline.passed() ? StatusKind::kTimeLimit : StatusKind::kFailed, ego.failure);
@@ -306,6 +346,7 @@ class RepairPlanner : public Planner {
     Plan plan;
     plan.schedule.resize(scenario.agents.size());
     RepairCounts total;
+    WaitAdjuster adjuster(index, delta, 0.0);
     double lastMotion = 0.0;
     double pathLengthSum = 0.0;
     for (int i : order) {
@@ -317,8 +358,7 @@ class RepairPlanner : public Planner {
       if (path.size() == 1) {
         tr.points.push_back({0.0, centerOf(path[0])});
       } else {
-        // No move can be blocked past the time the fixed agents have all come to rest.
-        WaitAdjuster adjuster(index, delta, lastMotion + 1.0);
+        adjuster.setHorizon(lastMotion + 1.0);
         if (!adjuster.adjust(agent, path, tr, counts, failure)) {
           return wfsim::failure(StatusKind::kFailed, failure);
         }
@@ -364,7 +404,7 @@ class NaivePlanner : public Planner {
                       const Deadline& deadline) override {
     const std::vector<int> order =
         priorityOrder(scenario, params.choice<PriorityOrder>("order"), params.seed);
-    const EgocentricPaths ego = egocentricPaths(scenario, false, deadline);
+    const EgocentricPaths ego = egocentricPaths(scenario, false, 1, deadline);
     if (!ego.failure.empty()) {
       return failure(deadline.passed() ? StatusKind::kTimeLimit : StatusKind::kFailed, ego.failure);
     }

@@ -10,116 +10,46 @@ namespace wfsim {
 
 namespace {
 
-double segmentSquareDistance(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return segmentBoxDistance(a, b, c.array() - 0.5, c.array() + 0.5);
+// A 4-ary heap, the entry that `before` all others at the front: shallower than a binary heap, so
+// a pop touches fewer cache lines. No two entries of a search are equal (a cell is queued again
+// only with a smaller g), so the pops come in the one order of the entries, as from any heap.
+template <class T, class Before>
+void heapPush(std::vector<T>& heap, const T& x, Before before) {
+  std::size_t i = heap.size();
+  heap.push_back(x);
+  while (i > 0) {
+    const std::size_t up = (i - 1) / 4;
+    if (!before(x, heap[up])) break;
+    heap[i] = heap[up];
+    i = up;
+  }
+  heap[i] = x;
+}
+
+template <class T, class Before>
+T heapPop(std::vector<T>& heap, Before before) {
+  const T top = heap.front();
+  const T last = heap.back();
+  heap.pop_back();
+  const std::size_t n = heap.size();
+  if (n == 0) return top;
+  std::size_t i = 0;
+  for (;;) {
+    const std::size_t first = 4 * i + 1;
+    if (first >= n) break;
+    std::size_t best = first;
+    for (std::size_t k = first + 1; k < std::min(first + 4, n); ++k) {
+      if (before(heap[k], heap[best])) best = k;
+    }
+    if (!before(heap[best], last)) break;
+    heap[i] = heap[best];
+    i = best;
+  }
+  heap[i] = last;
+  return top;
 }
 
 }  // namespace
-
-double segmentBoxDistance(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi) {
-  // Liang-Barsky clip: does the segment enter the box?
-  double t0 = 0.0, t1 = 1.0;
-  const Vec2 d = b - a;
-  bool hits = true;
-  for (int axis = 0; axis < 2 && hits; ++axis) {
-    if (std::abs(d[axis]) < 1e-15) {
-      if (a[axis] < lo[axis] || a[axis] > hi[axis]) hits = false;
-    } else {
-      double ta = (lo[axis] - a[axis]) / d[axis];
-      double tb = (hi[axis] - a[axis]) / d[axis];
-      if (ta > tb) std::swap(ta, tb);
-      t0 = std::max(t0, ta);
-      t1 = std::min(t1, tb);
-      if (t0 > t1) hits = false;
-    }
-  }
-  if (hits) return 0.0;
-  // Apart, the nearest points are an endpoint of one and a point of the other.
-  auto pointBox = [&](const Vec2& p) { return (p - p.cwiseMax(lo).cwiseMin(hi)).norm(); };
-  auto pointSegment = [&](const Vec2& p) { return std::sqrt(pointSegmentDistance2(p, a, b)); };
-  double best = std::min(pointBox(a), pointBox(b));
-  for (const Vec2& corner :
-       {Vec2(lo.x(), lo.y()), Vec2(lo.x(), hi.y()), Vec2(hi.x(), lo.y()), Vec2(hi.x(), hi.y())}) {
-    best = std::min(best, pointSegment(corner));
-  }
-  return best;
-}
-
-double segmentCellDistance(const Vec2& a, const Vec2& b, Cell c) {
-  return segmentSquareDistance(a, b, centerOf(c));
-}
-
-namespace {
-
-// Calls f(cell) for every cell that the disc of radius r swept along a-b may touch, row by row
-// within the segment's band (not its whole bounding box, which is large for diagonals); stops when
-// f returns true.
-template <class F>
-void forEachCellNearSegment(const Vec2& a, const Vec2& b, double r, F&& f) {
-  const double reach = r + 0.5;
-  const int y0 = static_cast<int>(std::floor(std::min(a.y(), b.y()) - r + 0.5));
-  const int y1 = static_cast<int>(std::floor(std::max(a.y(), b.y()) + r + 0.5));
-  const Vec2 d = b - a;
-  for (int y = y0; y <= y1; ++y) {
-    // The part of the segment within `reach` of this row's centre line, in x.
-    double s0 = 0.0, s1 = 1.0;
-    if (std::abs(d.y()) > 1e-12) {
-      double sa = (y - reach - a.y()) / d.y(), sb = (y + reach - a.y()) / d.y();
-      if (sa > sb) std::swap(sa, sb);
-      s0 = std::max(s0, sa);
-      s1 = std::min(s1, sb);
-      if (s0 > s1) continue;
-    }
-    const double xa = a.x() + d.x() * s0, xb = a.x() + d.x() * s1;
-    const int x0 = static_cast<int>(std::floor(std::min(xa, xb) - r + 0.5));
-    const int x1 = static_cast<int>(std::floor(std::max(xa, xb) + r + 0.5));
-    for (int x = x0; x <= x1; ++x) {
-      if (f(Cell{x, y})) return;
-    }
-  }
-}
-
-}  // namespace
-
-WallPenetration wallPenetration(const GridMap& map, const Vec2& a, const Vec2& b, double r,
-                                const std::vector<std::uint8_t>* extraBlocked) {
-  WallPenetration worst;
-  forEachCellNearSegment(a, b, r, [&](Cell c) {
-    if (map.blocked(c) || (extraBlocked && (*extraBlocked)[map.index(c)])) {
-      const double depth = r - segmentSquareDistance(a, b, centerOf(c));
-      if (depth > worst.depth) worst = {depth, c};
-    }
-    return false;
-  });
-  return worst;
-}
-
-bool discLineOfSight(const GridMap& map, const Vec2& a, const Vec2& b, double r,
-                     const std::vector<std::uint8_t>* extraBlocked) {
-  bool clear = true;
-  forEachCellNearSegment(a, b, r, [&](Cell c) {
-    if (map.blocked(c) || (extraBlocked && (*extraBlocked)[map.index(c)])) {
-      clear = r - segmentSquareDistance(a, b, centerOf(c)) <= kPlanningTolerance;
-    }
-    return !clear;
-  });
-  return clear;
-}
-
-bool discLineOfSightAmongDiscs(const GridMap& map, const Vec2& a, const Vec2& b, double r,
-                               const std::vector<std::uint8_t>& occupied, double occupantRadius) {
-  bool clear = true;
-  const double clearance = r + occupantRadius;
-  forEachCellNearSegment(a, b, r + std::max(0.0, occupantRadius - 0.5), [&](Cell c) {
-    if (map.blocked(c)) {
-      clear = r - segmentSquareDistance(a, b, centerOf(c)) <= kPlanningTolerance;
-    } else if (occupied[map.index(c)]) {
-      clear = clearance - std::sqrt(pointSegmentDistance2(centerOf(c), a, b)) <= kPlanningTolerance;
-    }
-    return !clear;
-  });
-  return clear;
-}
 
 GridSearch::GridSearch(const GridMap& map) : map_(map), node_(map.cellCount()) {}
 
@@ -148,6 +78,17 @@ std::vector<Cell> GridSearch::thetaStar(Cell start, Cell goal, double radius,
   }
   const bool anyAngle = radius >= 0.0;
   const int width = map_.width();
+  // The cell of an index without an integer division (a multiplication, then at most one step).
+  const double perRow = 1.0 / width;
+  auto cellAt = [&](int i) {
+    int y = static_cast<int>(i * perRow);
+    if (y * width > i) {
+      --y;
+    } else if ((y + 1) * width <= i) {
+      ++y;
+    }
+    return Cell{i - y * width, y};
+  };
   const std::uint8_t* blockedMask = map_.blockedMask().data();
   const std::uint8_t* extra = extraBlocked ? extraBlocked->data() : nullptr;
   if (map_.blocked(start) || map_.blocked(goal)) return {};
@@ -179,23 +120,19 @@ std::vector<Cell> GridSearch::thetaStar(Cell start, Cell goal, double radius,
   };
   std::vector<OpenNode>& open = open_;
   open.clear();
-  auto push = [&](const OpenNode& n) {
-    open.push_back(n);
-    std::push_heap(open.begin(), open.end(), std::less<OpenNode>());
-  };
+  auto before = [](const OpenNode& x, const OpenNode& y) { return y < x; };
+  auto push = [&](const OpenNode& n) { heapPush(open, n, before); };
   touch(s);
   node_[s].g = 0.0;
   node_[s].parent = s;
   push({h(start), 0.0, 0.0, s});
   while (!open.empty()) {
-    std::pop_heap(open.begin(), open.end(), std::less<OpenNode>());
-    const OpenNode n = open.back();
-    open.pop_back();
+    const OpenNode n = heapPop(open, before);
     NodeState& cur = node_[n.cell];
     if (cur.closed || n.g > cur.g) continue;
-    const Cell c = map_.cellAt(n.cell);
+    const Cell c = cellAt(n.cell);
     if (anyAngle && cur.parent != n.cell) {
-      const Cell par = map_.cellAt(cur.parent);
+      const Cell par = cellAt(cur.parent);
       const bool adjacent = std::abs(par.x - c.x) + std::abs(par.y - c.y) == 1;
       const Vec2 from = centerOf(par);
       const bool sight =
@@ -224,7 +161,7 @@ std::vector<Cell> GridSearch::thetaStar(Cell start, Cell goal, double radius,
     // The parent a successor inherits, and its position, are the same for all four.
     const bool inherit = anyAngle && cur.parent != n.cell;
     const int par = inherit ? cur.parent : n.cell;
-    const Vec2 parP = centerOf(map_.cellAt(par));
+    const Vec2 parP = centerOf(inherit ? cellAt(par) : c);
     const double parG = node_[par].g;
     for (int k = 0; k < 4; ++k) {
       const Cell nb = discrete::neighbour(c, k);
