@@ -24,15 +24,17 @@ int runLifelongDemo(const std::string& scenarioPath, const std::string& algo,
   if (!s.lifelong) throw InputError(scenarioPath, "has no 'tasks' (not lifelong)");
   const WellFormedReport wfi = checkWellFormed(s);
   if (!wfi.wellFormed) {
-    throw PlanningError(scenarioPath + ": not well-formed MAPD: " + wfi.problem,
-                        kExitPlanningFailed);
+    std::cerr << "wfsim: " << scenarioPath << ": not well-formed MAPD: " << wfi.problem << "\n";
+    return kExitPlanningFailed;
   }
   LifelongOptions options;
   options.planner = algo;
-  const LifelongRun run = runLifelong(s, options);
+  LifelongRun run = runLifelong(s, options);
   if (!run.complete) {
-    throw PlanningError(scenarioPath + ": " + algo + ": " + run.message, kExitPlanningFailed);
+    std::cerr << "wfsim: " << scenarioPath << ": " << algo << ": " << run.message << "\n";
+    return kExitPlanningFailed;
   }
+  run.plan.source = {scenarioPath, static_cast<int>(s.agents.size())};
   std::ostringstream text;
   writeLifelongRun(text, s, run);
   writeFileAtomically(dir / "run.yaml", text.str());
@@ -110,10 +112,12 @@ void addDemoCommand(CLI::App& app, Registry& registry) {
 
     Evaluation run = runPlanner(opt->algo, s);
     if (!run.status.solved()) {
-      throw PlanningError(scenarioPath + ": " + opt->algo + " failed: " + run.status.message,
-                          exitCodeOf(run.status.kind));
+      std::cerr << "wfsim: " << scenarioPath << ": " << opt->algo
+                << " failed: " << run.status.message << "\n";
+      return exitCodeOf(run.status.kind);
     }
-    const Plan& plan = run.plan;
+    Plan& plan = run.plan;
+    plan.source = {scenarioPath, static_cast<int>(s.agents.size())};
     writePlanFile(dir / "plan.yaml", plan);
     std::cout << "plan:     " << opt->algo << ", " << s.agents.size() << " agents in "
               << run.runtime * 1e3 << " ms, flowtime " << plan.stats.number("flowtime_ratio")
@@ -141,7 +145,7 @@ void addDemoCommand(CLI::App& app, Registry& registry) {
               << ", still at t = " << stillAt << " -> " << (dir / "demo.png").string() << "\n";
     const int contacts = result.robotContacts + result.wallContacts;
     std::cout << "contacts: " << contacts << "\n";
-    return report.valid() && contacts == 0 ? kExitOk : kExitConflict;
+    return static_cast<int>(report.valid() && contacts == 0 ? kExitOk : kExitConflict);
   });
 }
 
