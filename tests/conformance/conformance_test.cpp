@@ -64,8 +64,10 @@ TEST_P(Conformance, RandomWellFormedInstancesGiveValidPlans) {
   EXPECT_GE(planned, instances / 2);
 }
 
+// The schedule alone: the timings differ from run to run, and only the command records its source.
 std::string scheduleText(Plan plan) {
-  plan.stats = Statistics{};  // the timings differ from run to run
+  plan.stats = Statistics{};
+  plan.source = PlanSource{};
   std::ostringstream out;
   writePlanYaml(out, plan);
   return out.str();
