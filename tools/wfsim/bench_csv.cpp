@@ -66,10 +66,14 @@ const std::vector<std::string>& columns() {
   return kColumns;
 }
 
-std::string headerLine() {
+std::string headerLine(const std::vector<std::string>& columnNames) {
   std::string line;
-  for (const std::string& c : columns()) line += (line.empty() ? "" : ",") + c;
+  for (const std::string& c : columnNames) line += (line.empty() ? "" : ",") + c;
   return line + "\n";
+}
+
+std::string headerLine() {
+  return headerLine(columns());
 }
 
 std::string formatNumber(double value) {

@@ -33,7 +33,8 @@ struct Row {
 };
 
 const std::vector<std::string>& columns();
-std::string headerLine();               // with the newline
+std::string headerLine();  // with the newline
+std::string headerLine(const std::vector<std::string>& columnNames);
 std::string formatRow(const Row& row);  // one line, with the newline
 
 // Splits one CSV line (RFC 4180 quoting, no embedded newlines).

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <set>
 
+#include "bench_checks.hpp"
 #include "bench_csv.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/sim/simulator.hpp"
@@ -88,9 +89,7 @@ const std::vector<std::string>& lifelongColumns() {
 }
 
 std::string lifelongHeaderLine() {
-  std::string line;
-  for (const std::string& c : lifelongColumns()) line += (line.empty() ? "" : ",") + c;
-  return line + "\n";
+  return headerLine(lifelongColumns());
 }
 
 std::string formatLifelongRow(const LifelongRow& r) {
@@ -161,27 +160,8 @@ LifelongRow runLifelongOne(const LifelongKey& key, const LoadedMap& map, bool si
   row.complete = run.complete;
   row.metrics = run.metrics;
   row.message = run.message;
-  try {
-    const ValidationReport report = validatePlan(s, run.plan);
-    row.verdict = report.valid() ? "valid" : "invalid";
-    row.conflicts = static_cast<long long>(report.conflicts.size());
-    row.errors = static_cast<long long>(report.errors.size());
-    if (!report.errors.empty()) row.message = joinMessages(row.message, report.errors.front());
-  } catch (const std::exception& e) {
-    row.verdict = "invalid";
-    row.message = joinMessages(row.message, std::string("validate: ") + e.what());
-  }
-  if (!simulate) return row;
-  const auto simStart = std::chrono::steady_clock::now();
-  try {
-    const sim::SimResult result = sim::simulate(s, run.plan, sim::SimOptions{});
-    row.simTime =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - simStart).count();
-    row.robotContacts = result.robotContacts;
-    row.wallContacts = result.wallContacts;
-  } catch (const std::exception& e) {
-    row.message = joinMessages(row.message, std::string("simulate: ") + e.what());
-  }
+  validateInto(row, s, run.plan);
+  if (simulate) simulateInto(row, s, run.plan);
   return row;
 }
 

@@ -1,5 +1,7 @@
 #include "bench_run.hpp"
 
+#include "bench_checks.hpp"
+
 #include <chrono>
 #include <exception>
 
@@ -17,30 +19,16 @@ Layout layoutOf(const std::string& name) {
   return name == "warehouse" ? Layout::kWarehouse : Layout::kRandom;
 }
 
-void validateInto(Row& row, const Scenario& scenario, Plan& plan) {
+// A one-shot plan is first matched to its scenario's agents, by name and order.
+void validateOneShotInto(Row& row, const Scenario& scenario, Plan& plan) {
   try {
     matchScheduleToScenario(plan, scenario, row.key.algorithm);
-    const ValidationReport report = validatePlan(scenario, plan);
-    row.verdict = report.valid() ? "valid" : "invalid";
-    row.conflicts = static_cast<long long>(report.conflicts.size());
-    row.errors = static_cast<long long>(report.errors.size());
-    if (!report.errors.empty()) row.message = joinMessages(row.message, report.errors.front());
   } catch (const std::exception& e) {
     row.verdict = "invalid";
     row.message = joinMessages(row.message, std::string("validate: ") + e.what());
+    return;
   }
-}
-
-void simulateInto(Row& row, const Scenario& scenario, const Plan& plan) {
-  const auto start = std::chrono::steady_clock::now();
-  try {
-    const sim::SimResult result = sim::simulate(scenario, plan, sim::SimOptions{});
-    row.simTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    row.robotContacts = result.robotContacts;
-    row.wallContacts = result.wallContacts;
-  } catch (const std::exception& e) {
-    row.message = joinMessages(row.message, std::string("simulate: ") + e.what());
-  }
+  validateInto(row, scenario, plan);
 }
 
 }  // namespace
@@ -83,7 +71,7 @@ Row runOne(const RunKey& key, const LoadedMap& map, const RunSettings& settings)
   row.makespan = makespanOf(plan);
   row.flowtimeRatio = plan.stats.number("flowtime_ratio");
   row.makespanRatio = plan.stats.number("makespan_ratio");
-  validateInto(row, scenario, plan);
+  validateOneShotInto(row, scenario, plan);
   if (settings.simulate) simulateInto(row, scenario, plan);
   return row;
 }
