@@ -1,6 +1,7 @@
 #include "wfsim/validator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -98,35 +99,49 @@ std::vector<std::pair<int, int>> candidatePairs(const Scenario& s, const Plan& p
   auto bucketOf = [&](double v, double origin, long long count) {
     return std::clamp(static_cast<long long>(std::floor((v - origin) / g)), 0LL, count - 1);
   };
-  std::vector<Filed> filed;
-  auto file = [&](int agent, const Vec2& pa, const Vec2& pb, double ta, double tb, double r) {
+  auto bucketRange = [&](const Vec2& pa, const Vec2& pb, double r) {
     const Vec2 lo = pa.cwiseMin(pb).array() - r, hi = pa.cwiseMax(pb).array() + r;
-    const long long bx0 = bucketOf(lo.x(), x0, nx), bx1 = bucketOf(hi.x(), x0, nx);
-    const long long by0 = bucketOf(lo.y(), y0, ny), by1 = bucketOf(hi.y(), y0, ny);
+    return std::array<long long, 4>{bucketOf(lo.x(), x0, nx), bucketOf(hi.x(), x0, nx),
+                                    bucketOf(lo.y(), y0, ny), bucketOf(hi.y(), y0, ny)};
+  };
+  // Calls visit(agent, pa, pb, ta, tb, r) for every stretch of every checked agent.
+  auto forEachStretch = [&](auto&& visit) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (skip[i]) continue;
+      const double r = s.agents[i].radius;
+      for (const Motion& m : motionsOf(plan.schedule[i].trajectory, kInfinity)) {
+        const Vec2 a = m.p0;
+        if (m.v.isZero() || !std::isfinite(m.t1)) {
+          visit(static_cast<int>(i), a, a, m.t0, m.t1, r);
+          continue;
+        }
+        const Vec2 b = m.at(m.t1);
+        const int pieces = std::max(static_cast<int>(std::ceil((b - a).norm() / g)), 1);
+        for (int k = 0; k < pieces; ++k) {
+          const double fa = static_cast<double>(k) / pieces;
+          const double fb = static_cast<double>(k + 1) / pieces;
+          const double ta = m.t0 + (m.t1 - m.t0) * fa;
+          const double tb = k + 1 == pieces ? m.t1 : m.t0 + (m.t1 - m.t0) * fb;
+          visit(static_cast<int>(i), a + (b - a) * fa, a + (b - a) * fb, ta, tb, r);
+        }
+      }
+    }
+  };
+  // Counted first: the table is the validator's largest allocation, and growing it cost a third
+  // of the time on 1000-robot plans (copies and fresh pages).
+  std::size_t entries = 0;
+  forEachStretch([&](int, const Vec2& pa, const Vec2& pb, double, double, double r) {
+    const auto [bx0, bx1, by0, by1] = bucketRange(pa, pb, r);
+    entries += static_cast<std::size_t>((bx1 - bx0 + 1) * (by1 - by0 + 1));
+  });
+  std::vector<Filed> filed;
+  filed.reserve(entries);
+  forEachStretch([&](int agent, const Vec2& pa, const Vec2& pb, double ta, double tb, double r) {
+    const auto [bx0, bx1, by0, by1] = bucketRange(pa, pb, r);
     for (long long by = by0; by <= by1; ++by) {
       for (long long bx = bx0; bx <= bx1; ++bx) filed.push_back({by * nx + bx, ta, tb, agent});
     }
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    if (skip[i]) continue;
-    const double r = s.agents[i].radius;
-    for (const Motion& m : motionsOf(plan.schedule[i].trajectory, kInfinity)) {
-      const Vec2 a = m.p0;
-      if (m.v.isZero() || !std::isfinite(m.t1)) {
-        file(static_cast<int>(i), a, a, m.t0, m.t1, r);
-        continue;
-      }
-      const Vec2 b = m.at(m.t1);
-      const int pieces = static_cast<int>(std::ceil((b - a).norm() / g));
-      for (int k = 0; k < std::max(pieces, 1); ++k) {
-        const double fa = static_cast<double>(k) / std::max(pieces, 1);
-        const double fb = static_cast<double>(k + 1) / std::max(pieces, 1);
-        const double ta = m.t0 + (m.t1 - m.t0) * fa;
-        const double tb = k + 1 == std::max(pieces, 1) ? m.t1 : m.t0 + (m.t1 - m.t0) * fb;
-        file(static_cast<int>(i), a + (b - a) * fa, a + (b - a) * fb, ta, tb, r);
-      }
-    }
-  }
+  });
   std::sort(filed.begin(), filed.end());
   std::vector<std::pair<int, int>> pairs;
   std::vector<const Filed*> active;
