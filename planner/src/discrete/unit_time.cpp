@@ -33,4 +33,16 @@ Trajectory unitTimeTrajectory(const std::vector<int>& cells, const GridMap& map,
   return trajectory;
 }
 
+Plan unitTimePlan(const Scenario& scenario, const std::vector<const std::vector<int>*>& paths) {
+  const double step = stepOf(scenario);
+  Plan plan;
+  for (std::size_t a = 0; a < scenario.agents.size(); ++a) {
+    AgentPlan ap;
+    ap.name = scenario.agents[a].name;
+    ap.trajectory = unitTimeTrajectory(*paths[a], scenario.map, step);
+    plan.schedule.push_back(std::move(ap));
+  }
+  return plan;
+}
+
 }  // namespace wfsim::discrete

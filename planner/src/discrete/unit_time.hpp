@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "wfsim/plan.hpp"
 #include "wfsim/scenario.hpp"
 #include "wfsim/trajectory.hpp"
 
@@ -26,5 +27,8 @@ Trajectory unitTimeTrajectory(const std::vector<int>& cells, const GridMap& map,
 inline double stepOf(const Scenario& scenario) {
   return scenario.agents.empty() ? 1.0 : 1.0 / scenario.agents.front().speed;
 }
+
+// The plan of a discrete solution: agent a follows the cells *paths[a], one step each.
+Plan unitTimePlan(const Scenario& scenario, const std::vector<const std::vector<int>*>& paths);
 
 }  // namespace wfsim::discrete

@@ -322,15 +322,8 @@ class EcbsPlanner : public Planner {
       setCounts(r.plan);
       return r;
     }
-    const double step = discrete::stepOf(scenario);
-    Plan plan;
-    for (std::size_t a = 0; a < scenario.agents.size(); ++a) {
-      AgentPlan ap;
-      ap.name = scenario.agents[a].name;
-      ap.trajectory = discrete::unitTimeTrajectory(*out.paths[a], scenario.map, step);
-      plan.schedule.push_back(std::move(ap));
-    }
-    plan.stats.set("lower_bound", out.lowerBound * step);
+    Plan plan = discrete::unitTimePlan(scenario, out.paths);
+    plan.stats.set("lower_bound", out.lowerBound * discrete::stepOf(scenario));
     setCounts(plan);
     return {{StatusKind::kSolved, ""}, std::move(plan)};
   }

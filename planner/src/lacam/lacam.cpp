@@ -354,14 +354,9 @@ class LacamPlanner : public Planner {
       setCounts(r.plan);
       return r;
     }
-    const double step = discrete::stepOf(scenario);
-    Plan plan;
-    for (std::size_t a = 0; a < scenario.agents.size(); ++a) {
-      AgentPlan ap;
-      ap.name = scenario.agents[a].name;
-      ap.trajectory = discrete::unitTimeTrajectory(out.paths[a], scenario.map, step);
-      plan.schedule.push_back(std::move(ap));
-    }
+    std::vector<const std::vector<int>*> paths;
+    for (const std::vector<int>& p : out.paths) paths.push_back(&p);
+    Plan plan = discrete::unitTimePlan(scenario, paths);
     setCounts(plan);
     return {{StatusKind::kSolved, ""}, std::move(plan)};
   }
