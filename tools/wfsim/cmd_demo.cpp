@@ -16,6 +16,30 @@ namespace wfsim::cli {
 
 namespace {
 
+// The demo's checks on a plan, one-shot or lifelong: validate it exactly, execute it in Box2D,
+// render a still at `stillAt` and the video; exit 0 only when valid and free of contacts.
+int validateSimulateRender(const Scenario& s, const Plan& plan, const render::RenderOptions& video,
+                           double stillAt, const std::filesystem::path& dir) {
+  const ValidationReport report = validatePlan(s, plan);
+  std::cout << "validate: " << (report.valid() ? "valid" : "INVALID") << ", "
+            << report.conflicts.size() << " conflicts\n";
+
+  const sim::SimResult result = sim::simulate(s, plan, sim::SimOptions{});
+  sim::writeSimResultFile(dir / "sim.yaml", result, s);
+  std::cout << "simulate: " << result.robotContacts << " robot-robot and " << result.wallContacts
+            << " robot-wall contacts in Box2D, " << result.steps << " steps, "
+            << result.realTimeFactor << "x real time -> " << (dir / "sim.yaml").string() << "\n";
+  render::renderStill(s, plan, &result, stillAt, video, dir / "demo.png");
+  const render::RenderSummary summary =
+      render::renderVideo(s, plan, &result, video, dir / "demo.mp4");
+  std::cout << "render:   " << summary.frames << " frames at " << video.width << "x" << video.height
+            << ", " << summary.fps() << " fps -> " << (dir / "demo.mp4").string()
+            << ", still at t = " << stillAt << " -> " << (dir / "demo.png").string() << "\n";
+  const int contacts = result.robotContacts + result.wallContacts;
+  std::cout << "contacts: " << contacts << "\n";
+  return report.valid() && contacts == 0 ? kExitOk : kExitConflict;
+}
+
 // demo --lifelong: Token Passing over the scenario's tasks, then validate, simulate and render
 // the run with its tasks, as the one-shot demo does.
 int runLifelongDemo(const std::string& scenarioPath, const std::string& algo,
@@ -44,30 +68,12 @@ int runLifelongDemo(const std::string& scenarioPath, const std::string& algo,
             << m.serviceMean << ", " << 1e3 * m.planMean << " ms of planning per task -> "
             << (dir / "run.yaml").string() << "\n";
 
-  const ValidationReport report = validatePlan(s, run.plan);
-  std::cout << "validate: " << (report.valid() ? "valid" : "INVALID") << ", "
-            << report.conflicts.size() << " conflicts\n";
-
-  const sim::SimResult result = sim::simulate(s, run.plan, sim::SimOptions{});
-  sim::writeSimResultFile(dir / "sim.yaml", result, s);
-  std::cout << "simulate: " << result.robotContacts << " robot-robot and " << result.wallContacts
-            << " robot-wall contacts in Box2D, " << result.steps << " steps -> "
-            << (dir / "sim.yaml").string() << "\n";
   render::RenderOptions video;
   video.progress = stderrIsTerminal();
   video.tasks = &run.log;
   // The run is long: four simulated seconds per video second, and a still a quarter in.
   video.speed = 4.0;
-  const double stillAt = 0.25 * m.makespan;
-  render::renderStill(s, run.plan, &result, stillAt, video, dir / "demo.png");
-  const render::RenderSummary summary =
-      render::renderVideo(s, run.plan, &result, video, dir / "demo.mp4");
-  std::cout << "render:   " << summary.frames << " frames at " << video.width << "x" << video.height
-            << ", " << summary.fps() << " fps -> " << (dir / "demo.mp4").string()
-            << ", still at t = " << stillAt << " -> " << (dir / "demo.png").string() << "\n";
-  const int contacts = result.robotContacts + result.wallContacts;
-  std::cout << "contacts: " << contacts << "\n";
-  return report.valid() && contacts == 0 ? kExitOk : kExitConflict;
+  return validateSimulateRender(s, run.plan, video, 0.25 * m.makespan, dir);
 }
 
 }  // namespace
@@ -124,28 +130,10 @@ void addDemoCommand(CLI::App& app, Registry& registry) {
               << "x and makespan " << plan.stats.number("makespan_ratio")
               << "x the lower bounds -> " << (dir / "plan.yaml").string() << "\n";
 
-    const ValidationReport report = validatePlan(s, plan);
-    std::cout << "validate: " << (report.valid() ? "valid" : "INVALID") << ", "
-              << report.conflicts.size() << " conflicts\n";
-
-    const sim::SimResult result = sim::simulate(s, plan, sim::SimOptions{});
-    sim::writeSimResultFile(dir / "sim.yaml", result, s);
-    std::cout << "simulate: " << result.robotContacts << " robot-robot and " << result.wallContacts
-              << " robot-wall contacts in Box2D, " << result.steps << " steps, "
-              << result.realTimeFactor << "x real time -> " << (dir / "sim.yaml").string() << "\n";
     render::RenderOptions video;
     video.progress = stderrIsTerminal();
     // A still a quarter into the run, when the warehouse is busy.
-    const double stillAt = 0.25 * plan.stats.number("makespan");
-    render::renderStill(s, plan, &result, stillAt, video, dir / "demo.png");
-    const render::RenderSummary summary =
-        render::renderVideo(s, plan, &result, video, dir / "demo.mp4");
-    std::cout << "render:   " << summary.frames << " frames at " << video.width << "x"
-              << video.height << ", " << summary.fps() << " fps -> " << (dir / "demo.mp4").string()
-              << ", still at t = " << stillAt << " -> " << (dir / "demo.png").string() << "\n";
-    const int contacts = result.robotContacts + result.wallContacts;
-    std::cout << "contacts: " << contacts << "\n";
-    return static_cast<int>(report.valid() && contacts == 0 ? kExitOk : kExitConflict);
+    return validateSimulateRender(s, plan, video, 0.25 * plan.stats.number("makespan"), dir);
   });
 }
 
