@@ -1,5 +1,16 @@
 include(GoogleTest)
 
+# The source folder and the wfsim binary, for the suites. They live in one generated file, not in
+# compile definitions: a definition with this tree's path would make every suite's objects differ
+# between two checkouts, so a shared compiler cache would never hit.
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/test_paths.cpp CONTENT
+"namespace wfsim::testing {
+const char* sourceDirPath() { return \"${PROJECT_SOURCE_DIR}\"; }
+const char* wfsimBinaryPath() { return \"$<TARGET_FILE:wfsim>\"; }
+}  // namespace wfsim::testing
+")
+add_library(wfsim_test_paths STATIC ${CMAKE_CURRENT_BINARY_DIR}/generated/test_paths.cpp)
+
 # One executable per suite folder (tests/<suite>/*.cpp); each links what it tests.
 function(wfsim_suite suite)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)
@@ -8,12 +19,10 @@ function(wfsim_suite suite)
   endif()
   set(name ${suite}_tests)
   add_executable(${name} ${sources})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main GTest::gtest Threads::Threads)
+  target_link_libraries(${name} PRIVATE ${ARGN} wfsim_test_paths GTest::gtest_main GTest::gtest
+                                        Threads::Threads)
   # The suites test internals too: planner/src is where the private headers live.
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/planner/src)
-  target_compile_definitions(${name} PRIVATE
-    WFSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    WFSIM_BINARY="$<TARGET_FILE:wfsim>")
   add_dependencies(${name} wfsim)
   set_target_properties(${name} PROPERTIES UNITY_BUILD ${WFSIM_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 0)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

@@ -39,14 +39,21 @@ inline CliResult runCommand(const std::string& command) {
   return r;
 }
 
+// Defined in the build folder's generated test_paths.cpp.
+const char* sourceDirPath();
+const char* wfsimBinaryPath();
+
+inline std::string wfsimBinary() {
+  return wfsimBinaryPath();
+}
+
 // Runs `wfsim ARGS` in folder `cwd` (the current one when empty).
 inline CliResult runWfsim(const std::string& args, const std::string& cwd = "") {
-  return runCommand((cwd.empty() ? "" : "cd '" + cwd + "' && ") + std::string(WFSIM_BINARY) + " " +
-                    args);
+  return runCommand((cwd.empty() ? "" : "cd '" + cwd + "' && ") + wfsimBinary() + " " + args);
 }
 
 inline std::filesystem::path sourceDir() {
-  return WFSIM_SOURCE_DIR;
+  return sourceDirPath();
 }
 inline std::filesystem::path scenarioDir() {
   return sourceDir() / "scenarios";

@@ -4,7 +4,16 @@ target_link_libraries(wfsim PRIVATE wfsim_planner wfsim_sim wfsim_render CLI11::
 # The binary lands at build/wfsim, where the README's commands call it.
 set_target_properties(wfsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
                                        UNITY_BUILD ${WFSIM_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 4)
-target_compile_definitions(wfsim PRIVATE WFSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The source folder (for the shipped default scenarios) in one generated file rather than a compile
+# definition, so that the command's other objects stay the same in every checkout (compiler cache).
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/source_dir.cpp CONTENT
+"namespace wfsim::cli {
+const char* sourceDir() { return \"${PROJECT_SOURCE_DIR}\"; }
+}  // namespace wfsim::cli
+")
+target_sources(wfsim PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/source_dir.cpp)
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/generated/source_dir.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # The `wfsim view` page, embedded in the binary as one string: the HTML file stays readable and
 # the written page needs nothing but the binary.

@@ -399,7 +399,7 @@ TEST(Hardening, InterruptedRenderLeavesNoTemporary) {
   for (const char* sig : {"INT", "TERM"}) {
     // A long video (10,000 s of plan, 300,000 frames), interrupted once its temporary exists.
     const std::string cmd =
-        "cd '" + dir.path().string() + "' && (" + WFSIM_BINARY +
+        "cd '" + dir.path().string() + "' && (" + testing::wfsimBinary() +
         " render good.yaml plan-good.yaml --to 10000 --size 64x64 -o run.mp4 "
         ">/dev/null 2>&1 & pid=$!; for i in $(seq 1 200); do ls -a | grep -q '^\\.run\\.mp4\\.' "
         "&& break; sleep 0.05; done; sleep 0.3; kill -" +

@@ -29,7 +29,7 @@ class RenderCli : public ::testing::Test {
   // Like testing::runWfsim, with PATH replaced for the child.
   testing::CliResult runWithPath(const std::string& path, const std::string& args) const {
     return testing::runCommand("cd '" + dir.path().string() + "' && PATH='" + path + "' " +
-                               std::string(WFSIM_BINARY) + " " + args);
+                               testing::wfsimBinary() + " " + args);
   }
 
   testing::TempDir dir;

@@ -116,7 +116,7 @@ class Cluster {
     // WFSIM reaches the job through sbatch's environment: --export=ALL,WFSIM=... would do too,
     // but makes Slurm 22.05 take about 5 s more to launch each task.
     const CliResult r =
-        slurm("env WFSIM=" + quote(WFSIM_BINARY) + " sbatch --parsable --array=" + array +
+        slurm("env WFSIM=" + quote(testing::wfsimBinary()) + " sbatch --parsable --array=" + array +
               " --cpus-per-task=1 --time=10 --chdir=" + quote(dir_) +
               " --output=" + quote(dir_ / "jobs/%A_%a.out") + " " +
               quote(testing::sourceDir() / "tools/slurm/sweep.sbatch") + " " +
@@ -206,7 +206,7 @@ TEST(Slurm, ArraySweepResumesAfterAKillAndMergesToTheOneProcessSweep) {
   }
 
   // Merging now names the interrupted shard.
-  const std::string merge = "WFSIM=" + quote(WFSIM_BINARY) + " " +
+  const std::string merge = "WFSIM=" + quote(testing::wfsimBinary()) + " " +
                             quote(testing::sourceDir() / "tools/slurm/merge") + " " +
                             quote(results) + " -o " + quote(dir / "sweep.csv");
   const CliResult early = runCommand(merge);

@@ -100,7 +100,7 @@ void addDemoCommand(CLI::App& app, Registry& registry) {
   registry.add(sub, [opt]() -> int {
     const std::string scenarioPath =
         opt->scenario.empty()
-            ? std::string(WFSIM_SOURCE_DIR) +
+            ? std::string(sourceDir()) +
                   (opt->lifelong ? "/scenarios/ma-warehouse-lifelong.yaml" : "/scenarios/demo.yaml")
             : opt->scenario;
     const std::vector<std::string> known = opt->lifelong ? lifelongPlannerNames() : plannerNames();

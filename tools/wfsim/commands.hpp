@@ -28,6 +28,9 @@ void addBenchCommand(CLI::App& app, Registry& registry);
 void addDemoCommand(CLI::App& app, Registry& registry);
 void addLifelongCommand(CLI::App& app, Registry& registry);
 
+// The project's source folder (build/generated/source_dir.cpp), for the shipped scenarios.
+const char* sourceDir();
+
 // True when standard error is a terminal (progress bars are drawn only then).
 bool stderrIsTerminal();
 
