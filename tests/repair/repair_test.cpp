@@ -238,6 +238,25 @@ TEST(Repair, CardinalPathsFollowTheStartGoalLine) {
   }
 }
 
+// The lower bounds' A* (its f buckets taken deepest first) gives the breadth-first distance on
+// random maps, walls cutting some pairs apart (-1 then), one GridDistance for every query.
+TEST(Repair, LowerBoundDistancesAreBreadthFirstDistances) {
+  Rng rng(2718);
+  for (int trial = 0; trial < 12; ++trial) {
+    GridMap map(9 + trial, 7 + trial % 5);
+    for (int i = 0; i < map.cellCount(); ++i) {
+      if (rng.uniform() < 0.3) map.setBlocked(map.cellAt(i), true);
+    }
+    GridDistance distance(map);
+    for (int q = 0; q < 20; ++q) {
+      const Cell from = map.cellAt(static_cast<int>(rng.uniform() * map.cellCount()));
+      const Cell to = map.cellAt(static_cast<int>(rng.uniform() * map.cellCount()));
+      const int expected = map.blocked(to) ? -1 : bfsDistances(map, from)[map.index(to)];
+      EXPECT_EQ(distance(from, to), expected) << toString(from) << " -> " << toString(to);
+    }
+  }
+}
+
 // Another agent's endpoint holds a disc, not a blocked square: an any-angle segment may pass it
 // touching. The segment (0,0)-(5,2) passes the centre of (2,0) at 0.743 > 2r = 0.707, but cuts
 // the square of that cell.

@@ -25,24 +25,40 @@ class GridSearch {
                               double occupantRadius = -1.0);
 
  private:
-  // One record per cell, so that a visit touches one cache line, not four arrays.
+  // One 16-byte record per cell, so that a visit touches one cache line, not four arrays.
   struct NodeState {
     double g = 0.0;
     int parent = -1;
-    std::uint32_t generation = 0;
-    bool closed = false;
+    std::uint32_t mark = 0;  // (run << 1) | closed: the record belongs to the search `run`
   };
-  struct OpenNode {
+  // The open lists' entries, ordered by `before`. A*'s keys are integers: f, then the deeper g,
+  // then the distance from the straight start-goal line (times its length), then the cell, packed
+  // into two words. Theta*'s: f, then the deeper g, then the cell.
+  struct CardinalEntry {
+    std::uint64_t hi;  // f << 32 | (2^32 - 1 - g)
+    std::uint64_t lo;  // offLine << 32 | cell
+    static bool before(const CardinalEntry& a, const CardinalEntry& b) {
+      return a.hi < b.hi || (a.hi == b.hi && a.lo < b.lo);
+    }
+  };
+  struct AnyAngleEntry {
     double f;
     double g;
-    double offLine;  // distance from the straight start-goal line, times its length
     int cell;
-    bool operator<(const OpenNode& o) const;
+    static bool before(const AnyAngleEntry& a, const AnyAngleEntry& b) {
+      if (a.f != b.f) return a.f < b.f;
+      if (a.g != b.g) return a.g > b.g;
+      return a.cell < b.cell;
+    }
   };
+  template <bool kAnyAngle>
+  std::vector<Cell> search(Cell start, Cell goal, double radius,
+                           const std::vector<std::uint8_t>* extraBlocked, double occupantRadius);
 
   const GridMap& map_;
   std::vector<NodeState> node_;
-  std::vector<OpenNode> open_;  // a 4-ary heap, kept between calls
+  std::vector<CardinalEntry> cardinalOpen_;  // 4-ary heaps, kept between calls
+  std::vector<AnyAngleEntry> anyAngleOpen_;
   std::uint32_t run_ = 0;
 };
 

@@ -38,9 +38,12 @@ int GridDistance::operator()(Cell from, Cell to) {
   push(map_.index(from), 0, f0);
   const int target = map_.index(to);
   for (std::size_t k = 0; k < buckets_.size(); ++k) {
-    // Index access: pushes into the same bucket may reallocate it.
-    for (std::size_t q = 0; q < buckets_[k].size(); ++q) {
-      const int cell = buckets_[k][q];
+    // Each bucket is a stack: the cells pushed last, the deepest, come first, so that on a plateau
+    // of equal f the search runs along one shortest path instead of filling the whole rectangle
+    // between the two cells (the distance is the same in any order).
+    while (!buckets_[k].empty()) {
+      const int cell = buckets_[k].back();
+      buckets_[k].pop_back();
       const Cell c = map_.cellAt(cell);
       const int g = g_[cell];
       if (g + h(c) != f0 + static_cast<int>(k)) continue;  // queued again with a smaller g

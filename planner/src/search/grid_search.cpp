@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <type_traits>
 
 #include "discrete/grid_graph.hpp"
 #include "wfsim/collision.hpp"
@@ -53,31 +55,32 @@ T heapPop(std::vector<T>& heap, Before before) {
 
 GridSearch::GridSearch(const GridMap& map) : map_(map), node_(map.cellCount()) {}
 
-bool GridSearch::OpenNode::operator<(const OpenNode& o) const {
-  // Min-heap on f; ties broken towards larger g (deeper nodes), then towards the straight
-  // start-goal line, then by cell for determinism.
-  if (f != o.f) return f > o.f;
-  if (g != o.g) return g < o.g;
-  if (offLine != o.offLine) return offLine > o.offLine;
-  return cell > o.cell;
-}
-
 std::vector<Cell> GridSearch::aStar(Cell start, Cell goal,
                                     const std::vector<std::uint8_t>* extraBlocked) {
-  return thetaStar(start, goal, -1.0, extraBlocked, -1.0);
+  return search<false>(start, goal, -1.0, extraBlocked, -1.0);
 }
 
-// radius < 0 selects plain 4-connected A*; otherwise Lazy Theta* (Nash et al. 2010): a generated
-// cell takes its parent's parent on trust, and the line of sight is checked once, on expansion.
 std::vector<Cell> GridSearch::thetaStar(Cell start, Cell goal, double radius,
                                         const std::vector<std::uint8_t>* extraBlocked,
                                         double occupantRadius) {
-  if (++run_ == 0) {
-    for (NodeState& n : node_) n.generation = 0;
+  if (radius < 0.0) return search<false>(start, goal, radius, extraBlocked, occupantRadius);
+  return search<true>(start, goal, radius, extraBlocked, occupantRadius);
+}
+
+// kAnyAngle false is plain 4-connected A*; true is Lazy Theta* (Nash et al. 2010): a generated
+// cell takes its parent's parent on trust, and the line of sight is checked once, on expansion.
+// No two entries of a search are equal (a cell is queued again only with a smaller g), so the
+// pops come in the one order of the keys, from any heap.
+template <bool kAnyAngle>
+std::vector<Cell> GridSearch::search(Cell start, Cell goal, double radius,
+                                     const std::vector<std::uint8_t>* extraBlocked,
+                                     double occupantRadius) {
+  if (++run_ >= (1u << 31)) {
+    for (NodeState& n : node_) n.mark = 0;
     run_ = 1;
   }
-  const bool anyAngle = radius >= 0.0;
-  const int width = map_.width();
+  const std::uint32_t touched = run_ << 1, closed = touched | 1u;
+  const int width = map_.width(), height = map_.height();
   // The cell of an index without an integer division (a multiplication, then at most one step).
   const double perRow = 1.0 / width;
   auto cellAt = [&](int i) {
@@ -97,93 +100,120 @@ std::vector<Cell> GridSearch::thetaStar(Cell start, Cell goal, double radius,
   auto enterable = [&](int ni) {
     return !blockedMask[ni] && !(extra && extra[ni] && ni != t && ni != s);
   };
-  const Vec2 goalP = centerOf(goal);
-  auto h = [&](Cell c) {
-    if (anyAngle) return (centerOf(c) - goalP).norm();
-    return static_cast<double>(std::abs(c.x - goal.x) + std::abs(c.y - goal.y));
-  };
+  NodeState* node = node_.data();
   auto touch = [&](int i) -> NodeState& {
-    NodeState& n = node_[i];
-    if (n.generation != run_) {
-      n.generation = run_;
+    NodeState& n = node[i];
+    if ((n.mark & ~1u) != touched) {
+      n.mark = touched;
       n.g = kInfinity;
       n.parent = -1;
-      n.closed = false;
     }
     return n;
   };
-  const Vec2 startP = centerOf(start), line = goalP - startP;
-  auto offLine = [&](Cell c) {
-    if (anyAngle) return 0.0;  // f rarely ties with the Euclidean heuristic
-    const Vec2 d = centerOf(c) - startP;
-    return std::abs(line.x() * d.y() - line.y() * d.x());
+  const Vec2 goalP = centerOf(goal);
+  using Entry = std::conditional_t<kAnyAngle, AnyAngleEntry, CardinalEntry>;
+  std::vector<Entry>& open = [this]() -> std::vector<Entry>& {
+    if constexpr (kAnyAngle) {
+      return anyAngleOpen_;
+    } else {
+      return cardinalOpen_;
+    }
+  }();
+  // The entry of cell i (at c) reached with cost g. A*'s f, g and the distance from the line
+  // are integers (|cross| < 2 width height <= 2^32), so the packed key orders them exactly.
+  auto entry = [&](Cell c, int i, double g) {
+    if constexpr (kAnyAngle) {
+      return AnyAngleEntry{g + (centerOf(c) - goalP).norm(), g, i};
+    } else {
+      const std::int64_t gi = static_cast<std::int64_t>(g);
+      const std::int64_t f = gi + std::abs(c.x - goal.x) + std::abs(c.y - goal.y);
+      const std::int64_t lx = goal.x - start.x, ly = goal.y - start.y;
+      const std::int64_t off = std::abs(lx * (c.y - start.y) - ly * (c.x - start.x));
+      return CardinalEntry{static_cast<std::uint64_t>(f) << 32 | (0xffffffffu - gi),
+                           static_cast<std::uint64_t>(off) << 32 | static_cast<std::uint32_t>(i)};
+    }
   };
-  std::vector<OpenNode>& open = open_;
+  auto entryCell = [](const Entry& e) {
+    if constexpr (kAnyAngle) {
+      return e.cell;
+    } else {
+      return static_cast<int>(e.lo & 0xffffffffu);
+    }
+  };
+  auto entryG = [](const Entry& e) {
+    if constexpr (kAnyAngle) {
+      return e.g;
+    } else {
+      return static_cast<double>(0xffffffffu - (e.hi & 0xffffffffu));
+    }
+  };
   open.clear();
-  auto before = [](const OpenNode& x, const OpenNode& y) { return y < x; };
-  auto push = [&](const OpenNode& n) { heapPush(open, n, before); };
   touch(s);
-  node_[s].g = 0.0;
-  node_[s].parent = s;
-  push({h(start), 0.0, 0.0, s});
+  node[s].g = 0.0;
+  node[s].parent = s;
+  heapPush(open, entry(start, s, 0.0), Entry::before);
   while (!open.empty()) {
-    const OpenNode n = heapPop(open, before);
-    NodeState& cur = node_[n.cell];
-    if (cur.closed || n.g > cur.g) continue;
-    const Cell c = cellAt(n.cell);
-    if (anyAngle && cur.parent != n.cell) {
-      const Cell par = cellAt(cur.parent);
-      const bool adjacent = std::abs(par.x - c.x) + std::abs(par.y - c.y) == 1;
-      const Vec2 from = centerOf(par);
-      const bool sight =
-          adjacent || (extraBlocked && occupantRadius >= 0.0
-                           ? discLineOfSightAmongDiscs(map_, from, centerOf(c), radius,
-                                                       *extraBlocked, occupantRadius)
-                           : discLineOfSight(map_, from, centerOf(c), radius, extraBlocked));
-      if (!sight) {
-        // No sight from the trusted parent: fall back to the best closed neighbour.
-        cur.g = kInfinity;
-        for (int k = 0; k < 4; ++k) {
-          const Cell nb = discrete::neighbour(c, k);
-          if (!map_.inBounds(nb)) continue;
-          const int ni = map_.index(nb);
-          const NodeState& o = node_[ni];
-          if (o.generation != run_ || !o.closed) continue;
-          if (o.g + 1.0 < cur.g) {
-            cur.g = o.g + 1.0;
-            cur.parent = ni;
+    const Entry n = heapPop(open, Entry::before);
+    const int ni0 = entryCell(n);
+    NodeState& cur = node[ni0];
+    if (cur.mark == closed || entryG(n) > cur.g) continue;
+    const Cell c = cellAt(ni0);
+    if constexpr (kAnyAngle) {
+      if (cur.parent != ni0) {
+        const Cell par = cellAt(cur.parent);
+        const bool adjacent = std::abs(par.x - c.x) + std::abs(par.y - c.y) == 1;
+        const Vec2 from = centerOf(par);
+        const bool sight =
+            adjacent || (extraBlocked && occupantRadius >= 0.0
+                             ? discLineOfSightAmongDiscs(map_, from, centerOf(c), radius,
+                                                         *extraBlocked, occupantRadius)
+                             : discLineOfSight(map_, from, centerOf(c), radius, extraBlocked));
+        if (!sight) {
+          // No sight from the trusted parent: fall back to the best closed neighbour.
+          cur.g = kInfinity;
+          for (int k = 0; k < 4; ++k) {
+            const Cell nb = discrete::neighbour(c, k);
+            if (!map_.inBounds(nb)) continue;
+            const int ni = map_.index(nb);
+            const NodeState& o = node[ni];
+            if (o.mark != closed) continue;
+            if (o.g + 1.0 < cur.g) {
+              cur.g = o.g + 1.0;
+              cur.parent = ni;
+            }
           }
         }
       }
     }
-    cur.closed = true;
-    if (n.cell == t) break;
+    cur.mark = closed;
+    if (ni0 == t) break;
     // The parent a successor inherits, and its position, are the same for all four.
-    const bool inherit = anyAngle && cur.parent != n.cell;
-    const int par = inherit ? cur.parent : n.cell;
+    const bool inherit = kAnyAngle && cur.parent != ni0;
+    const int par = inherit ? cur.parent : ni0;
     const Vec2 parP = centerOf(inherit ? cellAt(par) : c);
-    const double parG = node_[par].g;
+    const double parG = node[par].g;
     for (int k = 0; k < 4; ++k) {
       const Cell nb = discrete::neighbour(c, k);
-      if (!map_.inBounds(nb)) continue;
+      if (static_cast<unsigned>(nb.x) >= static_cast<unsigned>(width) ||
+          static_cast<unsigned>(nb.y) >= static_cast<unsigned>(height))
+        continue;
       const int ni = nb.y * width + nb.x;
       if (!enterable(ni)) continue;
       NodeState& next = touch(ni);
-      if (next.closed) continue;
+      if (next.mark == closed) continue;
       const double g = inherit ? parG + (parP - centerOf(nb)).norm() : cur.g + 1.0;
       if (g < next.g - 1e-12) {
         next.g = g;
         next.parent = par;
-        push({g + h(nb), g, offLine(nb), ni});
+        heapPush(open, entry(nb, ni, g), Entry::before);
       }
     }
   }
-  touch(t);
-  if (!node_[t].closed) return {};
+  if (node[t].mark != closed) return {};
   std::vector<Cell> path;
-  for (int i = t;; i = node_[i].parent) {
+  for (int i = t;; i = node[i].parent) {
     path.push_back(map_.cellAt(i));
-    if (node_[i].parent == i) break;
+    if (node[i].parent == i) break;
   }
   std::reverse(path.begin(), path.end());
   return path;
