@@ -151,9 +151,11 @@ std::vector<Cell> GridSearch::search(Cell start, Cell goal, double radius,
   touch(s);
   node[s].g = 0.0;
   node[s].parent = s;
-  heapPush(open, entry(start, s, 0.0), Entry::before);
+  // A closure, not a function pointer, so that the heap's comparisons are inlined.
+  const auto before = [](const Entry& x, const Entry& y) { return Entry::before(x, y); };
+  heapPush(open, entry(start, s, 0.0), before);
   while (!open.empty()) {
-    const Entry n = heapPop(open, Entry::before);
+    const Entry n = heapPop(open, before);
     const int ni0 = entryCell(n);
     NodeState& cur = node[ni0];
     if (cur.mark == closed || entryG(n) > cur.g) continue;
@@ -205,7 +207,7 @@ std::vector<Cell> GridSearch::search(Cell start, Cell goal, double radius,
       if (g < next.g - 1e-12) {
         next.g = g;
         next.parent = par;
-        heapPush(open, entry(nb, ni, g), Entry::before);
+        heapPush(open, entry(nb, ni, g), before);
       }
     }
   }
