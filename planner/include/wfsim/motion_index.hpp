@@ -25,6 +25,9 @@ class MotionIndex {
   MotionIndex(int width, int height);
 
   void add(int agent, const Trajectory& trajectory, double radius);
+  // Room for `pieces` pieces in all, so that adding them copies no entries (a bound on the count
+  // costs only address space: pages are touched when filled).
+  void reserve(std::size_t pieces);
   // Removes every piece of `agent` (lifelong planning replaces a robot's trajectory when it takes
   // its next task, so the past leaves the index); later add() calls reuse their slots.
   void removeAgent(int agent);

@@ -55,6 +55,11 @@ int MotionIndex::clampY(double y) const {
   return std::clamp(static_cast<int>(std::floor(y + 0.5)), 0, height_ - 1);
 }
 
+void MotionIndex::reserve(std::size_t pieces) {
+  entries_.reserve(pieces);
+  seen_.reserve(pieces);
+}
+
 void MotionIndex::add(int agent, const Trajectory& trajectory, double radius) {
   maxRadius_ = std::max(maxRadius_, radius);
   for (const Motion& m : motionsOf(trajectory, kInfinity)) {

@@ -90,6 +90,14 @@ Trajectory timedTrajectory(const std::vector<Cell>& path, const std::vector<doub
   return tr;
 }
 
+// At most one move and one wait per path cell, and the final rest: a bound on the pieces the
+// trajectories file in the motion index.
+std::size_t pieceBound(const std::vector<std::vector<Cell>>& paths) {
+  std::size_t pieces = 0;
+  for (const std::vector<Cell>& path : paths) pieces += 2 * path.size() + 1;
+  return pieces;
+}
+
 constexpr double kTimeEps = 1e-9;
 
 // The index of the safe interval holding t, or -1. The intervals are sorted and disjoint, so the
@@ -343,6 +351,7 @@ class RepairPlanner : public Planner {
       return failure(deadline.passed() ? StatusKind::kTimeLimit : StatusKind::kFailed, ego.failure);
     }
     MotionIndex index(scenario.map.width(), scenario.map.height());
+    index.reserve(pieceBound(ego.paths));
     Plan plan;
     plan.schedule.resize(scenario.agents.size());
     RepairCounts total;
