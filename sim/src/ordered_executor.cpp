@@ -89,6 +89,37 @@ bool OrderedExecutor::advanceOnPiece(int i, Robot& r, double t0, double t1, doub
   return true;
 }
 
+bool OrderedExecutor::advanceDriving(int i, Robot& r, double t0, double t1, double& s1) const {
+  // The first pass of advanceExact, for the two cases that end it at t1 (limit kInfinity): the
+  // robot stalled or delayed the whole step, or behind its schedule inside a segment, driving at
+  // the segment's speed without reaching its end. The same tests and arithmetic, so the same
+  // motion, without copying the robot's state or collecting its knots.
+  const RobotDisturbance& d = dist_[i];
+  const double nextDelay = r.nextDelay < d.delays.size() ? d.delays[r.nextDelay].at : kInfinity;
+  if (!(nextDelay > t1)) return false;
+  if (t0 < r.pausedUntil) {
+    if (!(t1 <= r.pausedUntil)) return false;
+    s1 = r.s;
+    return true;
+  }
+  const ProgressPath& path = graph_.path(i);
+  const PlannedProgress& own = own_[i];
+  const double end = path.length();
+  if (r.s >= end || !wantsToLeave(i, r, t0)) return false;
+  const int m = path.segmentAt(r.s, r.segmentHint);
+  // At a vertex a stall may be due.
+  if (r.s == path.start(m) || r.s == own.at(t0, r.timeHint)) return false;
+  const double c = path.speed(m) / d.factor;
+  const double target = path.start(m + 1);
+  const double reach = t0 + (target - r.s) / c;
+  if (!(t1 < reach)) return false;
+  double s = std::min(target, r.s + c * (t1 - t0));
+  s = std::max(r.s, std::min(s, own.at(t1, r.timeHint)));
+  if (s >= end) return false;  // arriving: advanceExact records the time
+  s1 = s;
+  return true;
+}
+
 bool OrderedExecutor::advanceExact(int i, Robot& r, double t0, double t1, double limit,
                                    std::vector<Knot>* out, bool& wanted) const {
   const ProgressPath& path = graph_.path(i);
@@ -334,6 +365,7 @@ void OrderedExecutor::step(double t0, double t1, const std::vector<double>& slac
   boundBy_.resize(n);
   lagging_.resize(n);
   onPiece_.resize(n);
+  driving_.resize(n);
   free_.resize(n);
   freeKnots_.resize(n);
   auto slackOf = [&](int i) { return slack.empty() ? 0.0 : slack[i]; };
@@ -356,7 +388,15 @@ void OrderedExecutor::step(double t0, double t1, const std::vector<double>& slac
     onPiece_[i] = !profile && advanceOnPiece(i, robots_[i], t0, t1, freeEnd_[i]);
     if (onPiece_[i]) {
       lagging_[i] = 0;
+      driving_[i] = 0;
       if (lastLagging_[i]) invalidateFollowers(i, false);
+      continue;
+    }
+    driving_[i] = !profile && advanceDriving(i, robots_[i], t0, t1, freeEnd_[i]);
+    if (driving_[i]) {
+      lagging_[i] = 1;
+      anyLagging = true;
+      if (!lastLagging_[i]) invalidateFollowers(i, false);
       continue;
     }
     free_[i] = robots_[i];
@@ -422,6 +462,15 @@ void OrderedExecutor::step(double t0, double t1, const std::vector<double>& slac
     }
     if (onPiece_[i] && !bound) {
       // Done above.
+    } else if (driving_[i]) {
+      // One straight piece (or none): as below, the state being the robot's own.
+      r.s = bound ? bound_[i] : freeEnd_[i];
+      pushKnot(i, t1, r.s);
+      if (bound)
+        recordHold(i, boundBy_[i], t0, t1,
+                   (t1 - t0) * (1.0 - (r.s - before) / (freeEnd_[i] - before)));
+      else
+        openHold_[i] = -1;
     } else if (!bound) {
       r = free_[i];
       if (profile) pushKnot(i, t1, r.s);

@@ -83,6 +83,9 @@ class OrderedExecutor {
   // The motion over [t0, t1] of a robot exactly on its schedule on one linear piece, with no
   // stall, delay or knot of the plan in the step (most robots, most steps): its progress at t1.
   bool advanceOnPiece(int i, Robot& r, double t0, double t1, double& s1) const;
+  // The same for a robot stalled the whole step, or behind its schedule driving inside one
+  // segment: advanceExact's motion without its knots (s1 its progress at t1).
+  bool advanceDriving(int i, Robot& r, double t0, double t1, double& s1) const;
   // Sets bound_[j] and boundBy_[j] from the dependencies of robot j's stretches between its
   // progress and `reach` whose leaders lag; with `cached` also the cache for later steps.
   void bindFollower(int j, double reach, const std::vector<double>& slack, bool cached);
@@ -108,6 +111,7 @@ class OrderedExecutor {
   std::vector<int> boundBy_;
   std::vector<char> lagging_;
   std::vector<char> onPiece_;      // the robot's free motion came from advanceOnPiece
+  std::vector<char> driving_;      // or from advanceDriving
   std::vector<char> knotPending_;  // its knot at the end of the last step is still to push
   std::vector<Vec2> position_;
   std::vector<std::size_t> positionHint_, knotHint_;

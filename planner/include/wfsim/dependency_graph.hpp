@@ -8,7 +8,7 @@
 // behind another keeps driving behind it.
 
 #include <optional>
-#include <span>
+#include <ranges>
 #include <vector>
 
 #include "wfsim/plan.hpp"
@@ -126,18 +126,19 @@ struct Dependency {
 
 class DependencyGraph {
  public:
-  // The schedule must be in scenario order. Pairs of segments are found with the spatial index
-  // (MotionIndex over the paths, arc length as time), not by testing every pair.
+  // The schedule must be in scenario order. Pairs of stretches are found with a grid of the
+  // map's cells (each pair met once), not by testing every pair.
   DependencyGraph(const Scenario& scenario, const Plan& plan);
 
   int robots() const { return static_cast<int>(paths_.size()); }
   const ProgressPath& path(int robot) const { return paths_[robot]; }
   const PlannedProgress& planned(int robot) const { return planned_[robot]; }
   const std::vector<Dependency>& dependencies() const { return deps_; }
-  // Indices into dependencies() of those whose follower is `robot` on its stretch k.
-  std::span<const int> following(int robot, int k) const {
+  // Indices into dependencies() of those whose follower is `robot` on its stretch k (the
+  // dependencies are sorted by follower stretch).
+  auto following(int robot, int k) const {
     const int g = stretchBase_[robot] + k;
-    return {byStretch_.data() + offsets_[g], byStretch_.data() + offsets_[g + 1]};
+    return std::views::iota(offsets_[g], offsets_[g + 1]);
   }
   // Segment pairs whose order the plan's timing does not decide (both robots at the closest
   // places at once, overlapping by less than kContactTolerance); ordered by first arrival.
@@ -155,11 +156,10 @@ class DependencyGraph {
   std::vector<PlannedProgress> planned_;
   std::vector<double> reach_;  // radius per robot
   std::vector<Dependency> deps_;
-  // Dependencies by follower stretch: those of global stretch g are byStretch_[offsets_[g] ..
+  // Dependencies by follower stretch: those of global stretch g are deps_[offsets_[g] ..
   // offsets_[g + 1]), robot i's stretches starting at g = stretchBase_[i].
   std::vector<int> stretchBase_;
   std::vector<int> offsets_;
-  std::vector<int> byStretch_;
   int undecided_ = 0;
   double buildSeconds_ = 0.0;
 };

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "wfsim/motion_index.hpp"
+#include "wfsim/collision.hpp"
 
 namespace wfsim {
 
@@ -208,8 +208,6 @@ DependencyGraph::DependencyGraph(const Scenario& scenario, const Plan& plan) {
   const int n = static_cast<int>(plan.schedule.size());
   paths_.reserve(n);
   planned_.reserve(n);
-  MotionIndex index(scenario.map.width(), scenario.map.height());
-  std::vector<int> firstEntry(n);
   stretchBase_.resize(n + 1, 0);
   for (int i = 0; i < n; ++i) {
     const Trajectory& tr = plan.schedule[i].trajectory;
@@ -217,60 +215,70 @@ DependencyGraph::DependencyGraph(const Scenario& scenario, const Plan& plan) {
     planned_.emplace_back(tr, paths_.back());
     reach_.push_back(i < static_cast<int>(scenario.agents.size()) ? scenario.agents[i].radius
                                                                   : kDefaultRadius);
-    // The stretches with arc length as time: each one indexed piece, found by place only.
-    const ProgressPath& p = paths_.back();
-    Trajectory byLength;
-    for (int k = 0; k <= p.stretches(); ++k) {
-      const int v = p.stretchVertex(k);
-      byLength.points.push_back({p.start(v), p.vertex(v)});
-    }
-    firstEntry[i] = static_cast<int>(index.entries().size());
-    index.add(i, byLength, reach_.back());
-    stretchBase_[i + 1] = stretchBase_[i] + std::max(p.stretches(), 0);
+    stretchBase_[i + 1] = stretchBase_[i] + std::max(paths_.back().stretches(), 0);
   }
-  const MotionIndex::Entry* entries = index.entries().data();
-  // When each stretch is first entered and last left in the plan: two stretches whose times do
-  // not overlap are ordered without looking closer.
-  std::vector<double> enter(stretchBase_[n]), leave(stretchBase_[n]);
+  // Every stretch in one flat table, so that a candidate pair reads one record each: its ends,
+  // its progress at the start and its length, and when the plan first enters and last leaves it
+  // (two stretches whose times do not overlap are ordered without looking closer).
+  struct Stretch {
+    Vec2 a0, a1;
+    double s0, len, enter, leave;
+    int robot, k;
+  };
+  const int total = stretchBase_[n];
+  std::vector<Stretch> st(total);
   for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < paths_[i].stretches(); ++k) {
-      enter[stretchBase_[i] + k] = planned_[i].arrive(paths_[i].start(paths_[i].stretchVertex(k)));
-      leave[stretchBase_[i] + k] =
-          planned_[i].depart(paths_[i].start(paths_[i].stretchVertex(k + 1)));
+    const ProgressPath& p = paths_[i];
+    for (int k = 0; k < p.stretches(); ++k) {
+      const int va = p.stretchVertex(k), vb = p.stretchVertex(k + 1);
+      st[stretchBase_[i] + k] = {p.vertex(va),
+                                 p.vertex(vb),
+                                 p.start(va),
+                                 p.start(vb) - p.start(va),
+                                 planned_[i].arrive(p.start(va)),
+                                 planned_[i].depart(p.start(vb)),
+                                 i,
+                                 k};
     }
   }
-  deps_.reserve(64 * static_cast<std::size_t>(n));
-
-  for (int i = 0; i < n; ++i) {
-    const ProgressPath& pi = paths_[i];
-    for (int m = 0; m < pi.stretches(); ++m) {
-      const int va = pi.stretchVertex(m), vb = pi.stretchVertex(m + 1);
-      const Vec2 a0 = pi.vertex(va), a1 = pi.vertex(vb);
-      const double lenA = pi.start(vb) - pi.start(va);
-      index.forEachAlong(
-          a0, a1, reach_[i], lenA, -kInfinity, kInfinity, [&](const MotionIndex::Entry& e) {
-            const int j = e.agent;
-            if (j <= i || !std::isfinite(e.motion.t1))
-              return;  // each pair once; rests are vertices
-            const ProgressPath& pj = paths_[j];
-            const int k = static_cast<int>(&e - entries) - firstEntry[j];
-            const int wa = pj.stretchVertex(k), wb = pj.stretchVertex(k + 1);
-            const Vec2 b0 = pj.vertex(wa), b1 = pj.vertex(wb);
-            const double reach = reach_[i] + reach_[j] - kOrderTolerance;
-            const auto [sa, sb] = closestParameters(a0, a1 - a0, b0, b1 - b0);
-            const Vec2 pa = a0 + (a1 - a0) * sa, pb = b0 + (b1 - b0) * sb;
-            if (!((pa - pb).squaredNorm() < reach * reach)) return;
-            const int gi = stretchBase_[i] + m, gj = stretchBase_[j] + k;
-            const double u = pi.start(va) + sa * lenA;
-            const double v = pj.start(wa) + sb * (pj.start(wb) - pj.start(wa));
-            const PlannedProgress& ti = planned_[i];
+  // A grid of the map's cells, each listing the stretches filed in it: a stretch is filed in the
+  // cells whose square grown by its radius it crosses, and looked up in those grown by the other
+  // robot's radius. Two discs within the sum of the radii have a point between them within each
+  // radius of both, so they share that point's cell. Robots are taken from the last one down,
+  // each looked up against the later ones only (each pair met once), then filed.
+  const int width = scenario.map.width(), height = scenario.map.height();
+  const CellBox box{0, 0, width - 1, height - 1};
+  std::vector<std::vector<int>> cells(static_cast<std::size_t>(width) * height);
+  std::vector<int> seen(total, -1);
+  // The pairs found by each query stretch gi, in found[foundStart[gi] .. foundEnd[gi]): the
+  // other stretch, its bits inverted when it leads.
+  std::vector<int> found, foundStart(total), foundEnd(total);
+  found.reserve(64 * static_cast<std::size_t>(n));
+  offsets_.assign(total + 1, 0);
+  for (int i = n - 1; i >= 0; --i) {
+    const PlannedProgress& ti = planned_[i];
+    for (int gi = stretchBase_[i]; gi < stretchBase_[i + 1]; ++gi) {
+      const Stretch& A = st[gi];
+      foundStart[gi] = static_cast<int>(found.size());
+      forEachCellAlong(A.a0, A.a1, reach_[i], box, [&](Cell c) {
+        for (const int gj : cells[static_cast<std::size_t>(c.y) * width + c.x]) {
+          if (seen[gj] == gi) continue;
+          seen[gj] = gi;
+          const Stretch& B = st[gj];
+          const int j = B.robot;
+          const double reach = reach_[i] + reach_[j] - kOrderTolerance;
+          const auto [sa, sb] = closestParameters(A.a0, A.a1 - A.a0, B.a0, B.a1 - B.a0);
+          const Vec2 pa = A.a0 + (A.a1 - A.a0) * sa, pb = B.a0 + (B.a1 - B.a0) * sb;
+          if (!((pa - pb).squaredNorm() < reach * reach)) continue;
+          bool iFirst;
+          if (A.leave <= B.enter) {
+            iFirst = true;
+          } else if (B.leave <= A.enter) {
+            iFirst = false;
+          } else {
+            const double u = A.s0 + sa * A.len, v = B.s0 + sb * B.len;
             const PlannedProgress& tj = planned_[j];
-            bool iFirst;
-            if (leave[gi] <= enter[gj]) {
-              iFirst = true;
-            } else if (leave[gj] <= enter[gi]) {
-              iFirst = false;
-            } else if (ti.depart(u) <= tj.arrive(v)) {
+            if (ti.depart(u) <= tj.arrive(v)) {
               iFirst = true;
             } else if (tj.depart(v) <= ti.arrive(u)) {
               iFirst = false;
@@ -278,19 +286,48 @@ DependencyGraph::DependencyGraph(const Scenario& scenario, const Plan& plan) {
               ++undecided_;
               iFirst = ti.arrive(u) <= tj.arrive(v);
             }
-            deps_.push_back(iFirst ? Dependency{i, j, m, k} : Dependency{j, i, k, m});
-          });
+          }
+          found.push_back(iFirst ? gj : ~gj);
+          ++offsets_[(iFirst ? gj : gi) + 1];
+        }
+      });
+      foundEnd[gi] = static_cast<int>(found.size());
+    }
+    for (int gi = stretchBase_[i]; gi < stretchBase_[i + 1]; ++gi) {
+      forEachCellAlong(st[gi].a0, st[gi].a1, reach_[i], box, [&](Cell c) {
+        std::vector<int>& list = cells[static_cast<std::size_t>(c.y) * width + c.x];
+        // The walk may visit a cell twice: file once.
+        if (list.empty() || list.back() != gi) list.push_back(gi);
+      });
     }
   }
-  // Counting sort by follower stretch.
-  offsets_.assign(stretchBase_[n] + 1, 0);
-  for (const Dependency& d : deps_) ++offsets_[stretchBase_[d.follower] + d.followerStretch + 1];
+  // Sorted by follower stretch (a counting sort), and within each by leader stretch: the executor
+  // names the first of equally tight leaders, which is then the lowest one.
   for (std::size_t g = 1; g < offsets_.size(); ++g) offsets_[g] += offsets_[g - 1];
-  byStretch_.resize(deps_.size());
-  std::vector<int> fill(offsets_.begin(), offsets_.end() - 1);
-  for (std::size_t idx = 0; idx < deps_.size(); ++idx) {
-    const Dependency& d = deps_[idx];
-    byStretch_[fill[stretchBase_[d.follower] + d.followerStretch]++] = static_cast<int>(idx);
+  std::vector<int> byFollower(found.size());
+  {
+    std::vector<int> fill(offsets_.begin(), offsets_.end() - 1);
+    for (int gi = 0; gi < total; ++gi) {
+      for (int q = foundStart[gi]; q < foundEnd[gi]; ++q) {
+        const int gj = found[q];
+        if (gj >= 0)
+          byFollower[fill[gj]++] = gi;
+        else
+          byFollower[fill[gi]++] = ~gj;
+      }
+    }
+  }
+  std::vector<int>().swap(found);
+  deps_.reserve(byFollower.size());
+  for (int g = 0; g < total; ++g) {
+    const auto first = byFollower.begin() + offsets_[g],
+               last = byFollower.begin() + offsets_[g + 1];
+    std::sort(first, last);
+    const Stretch& F = st[g];
+    for (auto it = first; it != last; ++it) {
+      const Stretch& L = st[*it];
+      deps_.push_back(Dependency{L.robot, F.robot, L.k, F.k});
+    }
   }
   buildSeconds_ =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();
