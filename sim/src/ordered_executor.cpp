@@ -385,7 +385,14 @@ void OrderedExecutor::step(double t0, double t1, const std::vector<double>& slac
   for (int i = 0; i < n; ++i) {
     bound_[i] = kInfinity;
     boundBy_[i] = -1;
-    onPiece_[i] = !profile && advanceOnPiece(i, robots_[i], t0, t1, freeEnd_[i]);
+    // advanceOnPiece's first test, here so that most robots cost no call.
+    const Robot& r = robots_[i];
+    if (!profile && knotPending_[i] && t0 == lastTime_ && t1 < r.pieceUntil) {
+      freeEnd_[i] = r.piece.at(t1);
+      onPiece_[i] = 1;
+    } else {
+      onPiece_[i] = !profile && advanceOnPiece(i, robots_[i], t0, t1, freeEnd_[i]);
+    }
     if (onPiece_[i]) {
       lagging_[i] = 0;
       driving_[i] = 0;

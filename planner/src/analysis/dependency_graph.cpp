@@ -318,15 +318,19 @@ DependencyGraph::DependencyGraph(const Scenario& scenario, const Plan& plan) {
     }
   }
   std::vector<int>().swap(found);
+  // Each stretch's robot, compact (the records are large and met in no order here).
+  std::vector<int> robotOf(total);
+  for (int i = 0; i < n; ++i)
+    std::fill(robotOf.begin() + stretchBase_[i], robotOf.begin() + stretchBase_[i + 1], i);
   deps_.reserve(byFollower.size());
   for (int g = 0; g < total; ++g) {
     const auto first = byFollower.begin() + offsets_[g],
                last = byFollower.begin() + offsets_[g + 1];
     std::sort(first, last);
-    const Stretch& F = st[g];
+    const int f = robotOf[g], fk = g - stretchBase_[f];
     for (auto it = first; it != last; ++it) {
-      const Stretch& L = st[*it];
-      deps_.push_back(Dependency{L.robot, F.robot, L.k, F.k});
+      const int l = robotOf[*it];
+      deps_.push_back(Dependency{l, f, *it - stretchBase_[l], fk});
     }
   }
   buildSeconds_ =
