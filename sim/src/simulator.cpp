@@ -110,9 +110,13 @@ void checkExecution(const SimOptions& o) {
 
 }  // namespace
 
-SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions& options) {
+void checkSimOptions(const SimOptions& options) {
   checkOptions(options);
   checkExecution(options);
+}
+
+SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions& options) {
+  checkSimOptions(options);
   checkSchedule(scenario, plan);
   const auto clockStart = std::chrono::steady_clock::now();
   const std::clock_t cpuStart = std::clock();

@@ -1,11 +1,13 @@
 #pragma once
 
 // The checks every bench row records, one-shot or lifelong: the validator's verdict and, with
-// --simulate, Box2D's contacts. A row type has verdict, conflicts, errors, simTime, robotContacts,
-// wallContacts and message; a failing check is a message, never an exception.
+// --simulate, Box2D's contacts (and the run's result, for the execution columns). A row type has
+// verdict, conflicts, errors, simTime, robotContacts, wallContacts and message; a failing check is
+// a message, never an exception.
 
 #include <chrono>
 #include <exception>
+#include <optional>
 #include <string>
 
 #include "bench_csv.hpp"
@@ -30,16 +32,20 @@ void validateInto(RowType& row, const Scenario& scenario, const Plan& plan) {
   }
 }
 
+// Returns the run's result for the caller's further columns; nothing when it failed.
 template <class RowType>
-void simulateInto(RowType& row, const Scenario& scenario, const Plan& plan) {
+std::optional<sim::SimResult> simulateInto(RowType& row, const Scenario& scenario, const Plan& plan,
+                                           const sim::SimOptions& options = sim::SimOptions{}) {
   const auto start = std::chrono::steady_clock::now();
   try {
-    const sim::SimResult result = sim::simulate(scenario, plan, sim::SimOptions{});
+    sim::SimResult result = sim::simulate(scenario, plan, options);
     row.simTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     row.robotContacts = result.robotContacts;
     row.wallContacts = result.wallContacts;
+    return result;
   } catch (const std::exception& e) {
     row.message = joinMessages(row.message, std::string("simulate: ") + e.what());
+    return std::nullopt;
   }
 }
 

@@ -3,10 +3,12 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
 #include <fstream>
+#include <optional>
 
 #include "wfsim/errors.hpp"
 
@@ -40,7 +42,7 @@ std::string joinMessages(const std::string& a, const std::string& b) {
   return a.empty() ? b : a + "; " + b;
 }
 
-const std::vector<std::string>& columns() {
+const std::vector<std::string>& columns(bool withExecution) {
   static const std::vector<std::string> kColumns = {"map",
                                                     "layout",
                                                     "agents",
@@ -63,7 +65,28 @@ const std::vector<std::string>& columns() {
                                                     "wall_time",
                                                     "time_limit_hit",
                                                     "message"};
-  return kColumns;
+  // The row's case, then what its execution gave against the plan.
+  static const std::vector<std::string> kExecution = {"execution",
+                                                      "sim_mode",
+                                                      "stall_probability",
+                                                      "stall_min",
+                                                      "stall_max",
+                                                      "stall_seed",
+                                                      "executed_flowtime",
+                                                      "executed_makespan",
+                                                      "executed_flowtime_over_planned",
+                                                      "executed_makespan_over_planned",
+                                                      "held_time",
+                                                      "dependencies",
+                                                      "graph_build_time",
+                                                      "all_reached"};
+  static const std::vector<std::string> kWithExecution = [] {
+    std::vector<std::string> all(kColumns.begin(), kColumns.end() - 1);
+    all.insert(all.end(), kExecution.begin(), kExecution.end());
+    all.push_back(kColumns.back());
+    return all;
+  }();
+  return withExecution ? kWithExecution : kColumns;
 }
 
 std::string headerLine(const std::vector<std::string>& columnNames) {
@@ -72,8 +95,8 @@ std::string headerLine(const std::vector<std::string>& columnNames) {
   return line + "\n";
 }
 
-std::string headerLine() {
-  return headerLine(columns());
+std::string headerLine(bool withExecution) {
+  return headerLine(columns(withExecution));
 }
 
 std::string formatNumber(double value) {
@@ -83,28 +106,44 @@ std::string formatNumber(double value) {
 }
 
 std::string formatRow(const Row& r) {
-  const std::vector<std::string> fields = {quoted(r.key.map),
-                                           r.key.layout,
-                                           std::to_string(r.key.agents),
-                                           std::to_string(r.key.seed),
-                                           quoted(r.key.algorithm),
-                                           r.solved ? "true" : "false",
-                                           formatNumber(r.runtime),
-                                           optionalNumber(r.flowtime),
-                                           optionalNumber(r.makespan),
-                                           formatNumber(r.lbFlowtime),
-                                           formatNumber(r.lbMakespan),
-                                           optionalNumber(r.flowtimeRatio),
-                                           optionalNumber(r.makespanRatio),
-                                           r.verdict,
-                                           optionalCount(r.conflicts),
-                                           optionalCount(r.errors),
-                                           optionalCount(r.robotContacts),
-                                           optionalCount(r.wallContacts),
-                                           optionalNumber(r.simTime),
-                                           formatNumber(r.wallTime),
-                                           r.timeLimitHit ? "true" : "false",
-                                           quoted(r.message)};
+  std::vector<std::string> fields = {quoted(r.key.map),
+                                     r.key.layout,
+                                     std::to_string(r.key.agents),
+                                     std::to_string(r.key.seed),
+                                     quoted(r.key.algorithm),
+                                     r.solved ? "true" : "false",
+                                     formatNumber(r.runtime),
+                                     optionalNumber(r.flowtime),
+                                     optionalNumber(r.makespan),
+                                     formatNumber(r.lbFlowtime),
+                                     formatNumber(r.lbMakespan),
+                                     optionalNumber(r.flowtimeRatio),
+                                     optionalNumber(r.makespanRatio),
+                                     r.verdict,
+                                     optionalCount(r.conflicts),
+                                     optionalCount(r.errors),
+                                     optionalCount(r.robotContacts),
+                                     optionalCount(r.wallContacts),
+                                     optionalNumber(r.simTime),
+                                     formatNumber(r.wallTime),
+                                     r.timeLimitHit ? "true" : "false"};
+  if (r.executionCase) {
+    for (const std::string& f : r.executionCase->fields(r.key.seed)) fields.push_back(f);
+    const auto over = [](const std::optional<double>& executed,
+                         const std::optional<double>& planned) -> std::optional<double> {
+      if (!executed || !planned || !(*planned > 0.0)) return std::nullopt;
+      return *executed / *planned;
+    };
+    for (const std::string& f :
+         {optionalNumber(r.executedFlowtime), optionalNumber(r.executedMakespan),
+          optionalNumber(over(r.executedFlowtime, r.plannedFlowtime)),
+          optionalNumber(over(r.executedMakespan, r.plannedMakespan)), optionalNumber(r.heldTime),
+          optionalCount(r.dependencies), optionalNumber(r.graphBuildTime),
+          r.allReached ? std::string(*r.allReached ? "true" : "false") : ""}) {
+      fields.push_back(f);
+    }
+  }
+  fields.push_back(quoted(r.message));
   std::string line;
   for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + fields[i];
   return line + "\n";
@@ -154,11 +193,48 @@ std::string csvField(const std::string& text) {
   return quoted(text);
 }
 
-ExistingOutput scanOutput(const std::filesystem::path& path) {
-  return scanOutput(path, headerLine(), columns().size(),
-                    [](const std::vector<std::string>& f, const std::string& at) {
-                      return rowKey(f, {0, 1, 2, 3, 4}, at).id();
-                    });
+RowIdReader::RowIdReader(const std::vector<std::string>& header, const std::string& where) {
+  static const std::array<const char*, 5> kKey = {"map", "layout", "agents", "seed", "algorithm"};
+  // In the order of ExecutionCase::fields.
+  static const std::array<const char*, 6> kCase = {"execution", "sim_mode",  "stall_probability",
+                                                   "stall_min", "stall_max", "stall_seed"};
+  const auto at = [&](const char* name) -> std::optional<std::size_t> {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) return std::nullopt;
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  for (std::size_t k = 0; k < kKey.size(); ++k) {
+    const auto i = at(kKey[k]);
+    if (!i) {
+      throw InputError(where,
+                       std::string("is not a bench results CSV (no '") + kKey[k] + "' column)");
+    }
+    key_[k] = *i;
+  }
+  if (!at(kCase[0])) return;
+  case_.emplace();
+  for (std::size_t k = 0; k < kCase.size(); ++k) {
+    const auto i = at(kCase[k]);
+    if (!i) throw InputError(where, std::string("has execution columns but no '") + kCase[k] + "'");
+    (*case_)[k] = *i;
+  }
+}
+
+std::string RowIdReader::id(const std::vector<std::string>& fields,
+                            const std::string& where) const {
+  std::string id = rowKey(fields, key_, where).id();
+  if (case_) {
+    for (std::size_t i : *case_) id += "," + fields.at(i);
+  }
+  return id;
+}
+
+ExistingOutput scanOutput(const std::filesystem::path& path, bool withExecution) {
+  const std::vector<std::string>& names = columns(withExecution);
+  const RowIdReader ids(names, path.string());
+  return scanOutput(
+      path, headerLine(withExecution), names.size(),
+      [&ids](const std::vector<std::string>& f, const std::string& at) { return ids.id(f, at); });
 }
 
 ExistingOutput scanOutput(

@@ -29,11 +29,20 @@ struct Row {
   std::optional<double> simTime;  // wall seconds the simulation took, --simulate only
   double wallTime = 0.0;          // seconds around solve(), measured by the harness
   bool timeLimitHit = false;
+  // With execution columns: the row's case and what its execution gave (solved runs).
+  std::optional<ExecutionCase> executionCase;
+  std::optional<double> executedFlowtime, executedMakespan;
+  std::optional<double> plannedFlowtime, plannedMakespan;  // as the simulator measured them
+  std::optional<double> heldTime, graphBuildTime;
+  std::optional<long long> dependencies;
+  std::optional<bool> allReached;
   std::string message;
 };
 
-const std::vector<std::string>& columns();
-std::string headerLine();  // with the newline
+// The columns of a sweep's CSV: without execution cases the former ones, with them the execution
+// columns too (before the message).
+const std::vector<std::string>& columns(bool withExecution = false);
+std::string headerLine(bool withExecution = false);  // with the newline
 std::string headerLine(const std::vector<std::string>& columnNames);
 std::string formatRow(const Row& row);  // one line, with the newline
 
@@ -43,6 +52,18 @@ std::vector<std::string> splitCsvLine(const std::string& line);
 // `at` (in that order). Throws InputError(where, ...) on a bad agents or seed field.
 RunKey rowKey(const std::vector<std::string>& fields, const std::array<std::size_t, 5>& at,
               const std::string& where);
+// Reads rows' ids (rowId of their run and case) from the columns of a header, found by name so
+// that other columns may come and go; a CSV without execution columns has one row per run.
+class RowIdReader {
+ public:
+  // Throws InputError(where, ...) when a key column is missing.
+  RowIdReader(const std::vector<std::string>& header, const std::string& where);
+  std::string id(const std::vector<std::string>& fields, const std::string& where) const;
+
+ private:
+  std::array<std::size_t, 5> key_{};
+  std::optional<std::array<std::size_t, 6>> case_;
+};
 // The shortest text that reads back as exactly this double.
 std::string formatNumber(double value);
 
@@ -55,8 +76,8 @@ struct ExistingOutput {
 };
 
 // Reads `path` (missing or empty: nothing done). Throws InputError when it is not a results CSV
-// of these columns or a complete line is malformed.
-ExistingOutput scanOutput(const std::filesystem::path& path);
+// of these columns (with or without the execution ones) or a complete line is malformed.
+ExistingOutput scanOutput(const std::filesystem::path& path, bool withExecution = false);
 // The same for a CSV whose first line is `header` (with its newline) and whose rows have
 // `fieldCount` fields; `idOf(fields, where)` gives a row's run id.
 ExistingOutput scanOutput(

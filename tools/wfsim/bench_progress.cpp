@@ -34,7 +34,8 @@ std::string Progress::formatDuration(double seconds) {
   return buf;
 }
 
-void Progress::finished(const Row& row) {
+void Progress::finished(const std::vector<Row>& rows) {
+  const Row& row = rows.front();
   ++done_;
   if (row.solved) ++solved_;
   if (terminal_) {
@@ -47,7 +48,12 @@ void Progress::finished(const Row& row) {
        << " agents seed " << row.key.seed << " " << row.key.algorithm << ": "
        << (row.solved ? "solved" : "unsolved") << " in " << runtime;
   if (!row.verdict.empty()) out_ << ", " << row.verdict;
-  if (row.robotContacts) out_ << ", " << *row.robotContacts + *row.wallContacts << " contacts";
+  std::string contacts;  // per row, "0/12" over the cases
+  for (const Row& r : rows) {
+    if (!r.robotContacts) continue;
+    contacts += (contacts.empty() ? "" : "/") + std::to_string(*r.robotContacts + *r.wallContacts);
+  }
+  if (!contacts.empty()) out_ << ", " << contacts << " contacts";
   if (!row.message.empty()) out_ << " (" << row.message << ")";
   out_ << "\n";
   out_.flush();

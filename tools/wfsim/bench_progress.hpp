@@ -6,6 +6,7 @@
 #include <chrono>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "bench_csv.hpp"
 
@@ -14,7 +15,8 @@ namespace wfsim::bench {
 class Progress {
  public:
   Progress(std::ostream& out, std::size_t total, bool terminal);
-  void finished(const Row& row);
+  // One run finished: its rows (one per execution case; the plan is the same in each).
+  void finished(const std::vector<Row>& rows);
   // Ends the bar's line on a terminal.
   void close();
 

@@ -31,9 +31,54 @@ void validateOneShotInto(Row& row, const Scenario& scenario, Plan& plan) {
   validateInto(row, scenario, plan);
 }
 
+// One execution of a solved plan into its row: the case's execution and stalls on the sweep's
+// options.
+void executeInto(Row& row, const Scenario& scenario, const Plan& plan,
+                 const RunSettings& settings) {
+  const ExecutionCase& c = *row.executionCase;
+  const bool ordered = c.execution == "ordered";
+  if (ordered && row.verdict != "valid") {
+    // Ordering keeps the plan's own separation; an invalid plan has none to keep.
+    row.message = joinMessages(row.message, "simulate: ordered execution needs a valid plan");
+    return;
+  }
+  sim::SimOptions options = settings.simOptions;
+  options.execution = ordered ? sim::Execution::kOrdered : sim::Execution::kTimed;
+  if (c.stalled) {
+    options.stalls =
+        sim::Stalls{c.stallProbability, c.stallMin, c.stallMax, c.stallSeed(row.key.seed)};
+  }
+  const std::optional<sim::SimResult> r = simulateInto(row, scenario, plan, options);
+  if (!r) return;
+  row.plannedFlowtime = r->plannedFlowtime;
+  row.plannedMakespan = r->plannedMakespan;
+  row.executedFlowtime = r->executedFlowtime;
+  row.executedMakespan = r->executedMakespan;
+  row.heldTime = r->heldTime;
+  row.allReached = r->allReached;
+  if (ordered) {
+    row.dependencies = r->dependencies;
+    row.graphBuildTime = r->graphBuildTime;
+  }
+}
+
+// The run's one row, or its rows per case; a plan (solved) is executed in each.
+std::vector<Row> rowsOf(Row row, const Scenario* scenario, const Plan* plan,
+                        const RunSettings& settings, const std::vector<std::size_t>& cases) {
+  if (settings.cases.empty()) return {std::move(row)};
+  std::vector<Row> rows;
+  for (std::size_t c : cases) {
+    Row& r = rows.emplace_back(row);
+    r.executionCase = settings.cases.at(c);
+    if (scenario && plan) executeInto(r, *scenario, *plan, settings);
+  }
+  return rows;
+}
+
 }  // namespace
 
-Row runOne(const RunKey& key, const LoadedMap& map, const RunSettings& settings) {
+std::vector<Row> runOne(const RunKey& key, const LoadedMap& map, const RunSettings& settings,
+                        const std::vector<std::size_t>& cases) {
   Row row;
   row.key = key;
   Scenario scenario;
@@ -41,7 +86,7 @@ Row runOne(const RunKey& key, const LoadedMap& map, const RunSettings& settings)
     scenario = generateWellFormed(map.map, map.file, key.agents, key.seed, layoutOf(key.layout));
   } catch (const std::exception& e) {
     row.message = std::string("generate: ") + e.what();
-    return row;
+    return rowsOf(std::move(row), nullptr, nullptr, settings, cases);
   }
   Evaluation result;
   const auto start = std::chrono::steady_clock::now();
@@ -55,7 +100,7 @@ Row runOne(const RunKey& key, const LoadedMap& map, const RunSettings& settings)
     row.runtime = row.wallTime;
     row.timeLimitHit = row.wallTime > settings.timeLimit;
     row.message = e.what();
-    return row;
+    return rowsOf(std::move(row), nullptr, nullptr, settings, cases);
   }
   row.wallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   Plan& plan = result.plan;
@@ -65,15 +110,15 @@ Row runOne(const RunKey& key, const LoadedMap& map, const RunSettings& settings)
   row.solved = result.status.solved();
   row.timeLimitHit = result.status.kind == StatusKind::kTimeLimit;
   row.message = result.status.message;
-  if (!row.solved) return row;
+  if (!row.solved) return rowsOf(std::move(row), nullptr, nullptr, settings, cases);
 
   row.flowtime = flowtimeOf(plan);
   row.makespan = makespanOf(plan);
   row.flowtimeRatio = plan.stats.number("flowtime_ratio");
   row.makespanRatio = plan.stats.number("makespan_ratio");
   validateOneShotInto(row, scenario, plan);
-  if (settings.simulate) simulateInto(row, scenario, plan);
-  return row;
+  if (settings.cases.empty() && settings.simulate) simulateInto(row, scenario, plan);
+  return rowsOf(std::move(row), &scenario, &plan, settings, cases);
 }
 
 }  // namespace wfsim::bench

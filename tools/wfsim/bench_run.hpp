@@ -1,13 +1,15 @@
 #pragma once
 
 // One run of a sweep: draw the instance exactly as `wfsim generate` does, plan, validate and
-// optionally simulate. Never throws for a failing planner or simulator: that is a row.
+// optionally simulate, once per execution case. Never throws for a failing planner or simulator:
+// that is a row.
 
 #include <string>
 
 #include "bench_csv.hpp"
 #include "params.hpp"
 #include "wfsim/grid_map.hpp"
+#include "wfsim/sim/simulator.hpp"
 
 namespace wfsim::bench {
 
@@ -16,6 +18,10 @@ struct RunSettings {
   bool simulate = false;
   // --param: each set on the planners that declare it.
   std::vector<cli::ParamSetting> params;
+  // --simulate's options for every case (mode, body limits); a case adds execution and stalls.
+  sim::SimOptions simOptions;
+  // Empty: one row per run, timed, undisturbed, without execution columns.
+  std::vector<ExecutionCase> cases;
 };
 
 // The map of a run, loaded once and shared read-only by every thread.
@@ -25,6 +31,9 @@ struct LoadedMap {
   GridMap map;
 };
 
-Row runOne(const RunKey& key, const LoadedMap& map, const RunSettings& settings);
+// The rows of one run: one, or with settings.cases one per case index of `cases` (the plan is
+// made once), in that order.
+std::vector<Row> runOne(const RunKey& key, const LoadedMap& map, const RunSettings& settings,
+                        const std::vector<std::size_t>& cases = {});
 
 }  // namespace wfsim::bench

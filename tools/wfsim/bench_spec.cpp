@@ -3,6 +3,7 @@
 #include <charconv>
 #include <set>
 
+#include "bench_csv.hpp"
 #include "wfsim/errors.hpp"
 
 namespace wfsim::bench {
@@ -39,6 +40,24 @@ std::uint64_t parseNumber(const std::string& text, const std::string& where,
 std::string RunKey::id() const {
   return map + "," + layout + "," + std::to_string(agents) + "," + std::to_string(seed) + "," +
          algorithm;
+}
+
+std::vector<std::string> ExecutionCase::fields(std::uint64_t instanceSeed) const {
+  if (!stalled) return {execution, mode, "", "", "", ""};
+  return {execution,
+          mode,
+          formatNumber(stallProbability),
+          formatNumber(stallMin),
+          formatNumber(stallMax),
+          std::to_string(stallSeed(instanceSeed))};
+}
+
+std::string rowId(const RunKey& key, const ExecutionCase* executionCase) {
+  std::string id = key.id();
+  if (executionCase) {
+    for (const std::string& f : executionCase->fields(key.seed)) id += "," + f;
+  }
+  return id;
 }
 
 std::vector<std::uint64_t> parseNumberList(const std::string& text, const std::string& where) {

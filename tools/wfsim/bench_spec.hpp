@@ -35,12 +35,36 @@ std::vector<std::string> parseNameList(const std::string& text, const std::strin
 // "K/N" with 1 <= K <= N.
 Shard parseShard(const std::string& text);
 
+// One way of executing every solved plan of a sweep (bench --simulate with --execution, --stalls,
+// --mode or a body limit): each plan gives one row per case, in the order of the sweep's cases.
+struct ExecutionCase {
+  std::string execution = "timed";  // timed | ordered
+  std::string mode = "detect";      // detect | physical, the same for every case of a sweep
+  bool stalled = false;
+  double stallProbability = 0.0;
+  double stallMin = 0.0;
+  double stallMax = 0.0;
+  std::uint64_t stallSeedBase = 0;  // the SEED of --stalls P:DMIN:DMAX:SEED
+
+  // A row's stalls are drawn with SEED + the instance seed (wrapping): reproducible per row, and
+  // the same draws for timed and ordered execution and for every stall level of one instance.
+  std::uint64_t stallSeed(std::uint64_t instanceSeed) const { return stallSeedBase + instanceSeed; }
+  // The row's execution, sim_mode, stall_probability, stall_min, stall_max and stall_seed
+  // fields, as written (the stall fields are empty when unstalled).
+  std::vector<std::string> fields(std::uint64_t instanceSeed) const;
+};
+
+// The text that identifies a row: its run's id, then, with execution columns, those fields.
+std::string rowId(const RunKey& key, const ExecutionCase* executionCase);
+
 struct Sweep {
   std::vector<std::string> maps;
   std::string layout = "random";
   std::vector<int> agents;
   std::vector<std::uint64_t> seeds;
   std::vector<std::string> algorithms;
+  // Empty: one row per run and no execution columns (the CSV of bench without them).
+  std::vector<ExecutionCase> cases;
 };
 
 // Every run, map-major, then agents, seeds and algorithms in the order given: the same list on

@@ -16,20 +16,33 @@ class OrderedWriter {
   OrderedWriter(std::size_t count, CsvAppender& output, Progress& progress)
       : pending_(count), output_(output), progress_(progress) {}
 
-  void finished(std::size_t index, Row row) {
+  void finished(std::size_t index, std::vector<Row> rows) {
     const std::lock_guard lock(mutex_);
-    progress_.finished(row);
-    pending_[index] = std::move(row);
+    progress_.finished(rows);
+    pending_[index] = std::move(rows);
     while (next_ < pending_.size() && pending_[next_]) {
-      const Row& r = *pending_[next_];
-      output_.append(formatRow(r));
-      ++totals_.runs;
-      if (r.solved) ++totals_.solved;
-      if (r.verdict == "invalid") ++totals_.invalid;
-      if (r.robotContacts.value_or(0) + r.wallContacts.value_or(0) > 0) ++totals_.contacts;
+      // A run's rows in one write, so that an interruption tears at most its last line.
+      std::string lines;
+      for (const Row& r : *pending_[next_]) {
+        lines += formatRow(r);
+        count(r);
+      }
+      output_.append(lines);
       pending_[next_].reset();
       ++next_;
     }
+  }
+
+  void count(const Row& r) {
+    ++totals_.runs;
+    if (r.solved) ++totals_.solved;
+    if (r.verdict == "invalid") ++totals_.invalid;
+    const bool contact = r.robotContacts.value_or(0) + r.wallContacts.value_or(0) > 0;
+    if (contact) ++totals_.contacts;
+    if (!r.executionCase || !r.robotContacts) return;
+    const bool ordered = r.executionCase->execution == "ordered";
+    ++(ordered ? totals_.orderedSimulated : totals_.timedSimulated);
+    if (contact) ++(ordered ? totals_.orderedContacts : totals_.timedContacts);
   }
 
   SweepTotals totals() const {
@@ -39,7 +52,7 @@ class OrderedWriter {
 
  private:
   mutable std::mutex mutex_;
-  std::vector<std::optional<Row>> pending_;
+  std::vector<std::optional<std::vector<Row>>> pending_;
   std::size_t next_ = 0;
   CsvAppender& output_;
   Progress& progress_;
@@ -48,7 +61,7 @@ class OrderedWriter {
 
 }  // namespace
 
-SweepTotals runSweep(const std::vector<RunKey>& runs, const std::map<std::string, LoadedMap>& maps,
+SweepTotals runSweep(const std::vector<Work>& runs, const std::map<std::string, LoadedMap>& maps,
                      const RunSettings& settings, int jobs, CsvAppender& output,
                      Progress& progress) {
   OrderedWriter writer(runs.size(), output, progress);
@@ -61,7 +74,8 @@ SweepTotals runSweep(const std::vector<RunKey>& runs, const std::map<std::string
       const std::size_t i = next++;
       if (i >= runs.size()) return;
       try {
-        writer.finished(i, runOne(runs[i], maps.at(runs[i].map), settings));
+        const Work& w = runs[i];
+        writer.finished(i, runOne(w.key, maps.at(w.key.map), settings, w.cases));
       } catch (...) {
         const std::lock_guard lock(errorMutex);
         if (!error) error = std::current_exception();

@@ -16,14 +16,25 @@
 namespace wfsim::bench {
 
 struct SweepTotals {
-  std::size_t runs = 0;
+  std::size_t runs = 0;  // rows
   std::size_t solved = 0;
   std::size_t invalid = 0;
-  std::size_t contacts = 0;  // runs with any Box2D contact
+  std::size_t contacts = 0;  // rows with any Box2D contact
+  // With execution cases: the rows simulated of each execution, and those with contacts.
+  std::size_t timedSimulated = 0, timedContacts = 0;
+  std::size_t orderedSimulated = 0, orderedContacts = 0;
 };
 
-// `maps` by map name. Rethrows the first error of writing the output, after every thread stopped.
-SweepTotals runSweep(const std::vector<RunKey>& runs, const std::map<std::string, LoadedMap>& maps,
+// One run still to do: its plan, and the indices of the settings' cases whose rows are missing
+// (with no cases, the run's one row).
+struct Work {
+  RunKey key;
+  std::vector<std::size_t> cases;
+};
+
+// `maps` by map name. A run's rows are appended together, in the order of `runs`. Rethrows the
+// first error of writing the output, after every thread stopped.
+SweepTotals runSweep(const std::vector<Work>& runs, const std::map<std::string, LoadedMap>& maps,
                      const RunSettings& settings, int jobs, CsvAppender& output,
                      Progress& progress);
 

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "bench_csv.hpp"
 #include "bench_lifelong.hpp"
@@ -14,9 +15,11 @@
 #include "bench_sweep.hpp"
 #include "commands.hpp"
 #include "params.hpp"
+#include "sim_flags.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/lifelong.hpp"
 #include "wfsim/planner.hpp"
+#include "wfsim/sim/simulator.hpp"
 #include "wfsim/wfi.hpp"
 
 namespace wfsim::cli {
@@ -44,6 +47,12 @@ struct BenchOptions {
   double timeLimit = 30.0;
   int jobs = 1;
   bool simulate = false;
+  // --simulate's execution cases: empty when not given.
+  std::string execution;
+  std::string stalls;
+  std::string mode;
+  double maxAccel = 0.0;
+  double maxSpeed = 0.0;
   bool list = false;
   std::vector<std::string> params;
   // --lifelong: Token Passing over task streams instead of one-shot instances.
@@ -96,6 +105,56 @@ std::map<std::string, bench::LoadedMap> loadMaps(const std::vector<std::string>&
   return maps;
 }
 
+bool hasExecutionFlags(const BenchOptions& opt) {
+  return !opt.execution.empty() || !opt.stalls.empty() || !opt.mode.empty() ||
+         opt.maxAccel != 0.0 || opt.maxSpeed != 0.0;
+}
+
+// The sweep's options of the simulator, checked as `simulate` checks them.
+sim::SimOptions simOptionsOf(const BenchOptions& opt) {
+  sim::SimOptions o;
+  o.mode = opt.mode == "physical" ? sim::Mode::kPhysical : sim::Mode::kDetect;
+  o.maxAccel = opt.maxAccel;
+  o.maxSpeed = opt.maxSpeed;
+  sim::checkSimOptions(o);
+  return o;
+}
+
+// Every stall level (or none) times every execution, the executions of one level next to each
+// other; empty without execution flags.
+std::vector<bench::ExecutionCase> parseCases(const BenchOptions& opt) {
+  if (!hasExecutionFlags(opt)) return {};
+  const std::string mode = opt.mode.empty() ? "detect" : opt.mode;
+  std::vector<std::string> executions = {"timed"};
+  if (!opt.execution.empty()) {
+    executions = bench::parseNameList(opt.execution, "--execution");
+    for (const std::string& e : executions) (void)parseExecution(e);
+  }
+  std::vector<std::optional<sim::Stalls>> levels = {std::nullopt};
+  if (!opt.stalls.empty()) {
+    levels.clear();
+    for (const std::string& spec : bench::parseNameList(opt.stalls, "--stalls")) {
+      levels.emplace_back(parseStalls(spec));
+    }
+  }
+  std::vector<bench::ExecutionCase> cases;
+  for (const std::optional<sim::Stalls>& st : levels) {
+    for (const std::string& e : executions) {
+      bench::ExecutionCase& c = cases.emplace_back();
+      c.execution = e;
+      c.mode = mode;
+      if (st) {
+        c.stalled = true;
+        c.stallProbability = st->probability;
+        c.stallMin = st->minDuration;
+        c.stallMax = st->maxDuration;
+        c.stallSeedBase = st->seed;
+      }
+    }
+  }
+  return cases;
+}
+
 bench::Sweep parseSweep(const BenchOptions& opt) {
   bench::Sweep sweep;
   for (const std::string& item : bench::parseNameList(opt.maps, "--maps")) {
@@ -109,6 +168,7 @@ bench::Sweep parseSweep(const BenchOptions& opt) {
     sweep.agents.push_back(static_cast<int>(n));
   }
   sweep.seeds = bench::parseNumberList(opt.seeds, "--seeds");
+  sweep.cases = parseCases(opt);
   const std::vector<std::string> known = plannerNames();
   sweep.algorithms = bench::parseNameList(opt.algos, "--algos");
   for (const std::string& a : sweep.algorithms) {
@@ -159,7 +219,8 @@ void checkParams(const std::vector<ParamSetting>& settings,
 int runLifelongBench(BenchOptions opt, const CLI::App& sub) {
   if (opt.output.empty() && !opt.list) throw InputError("bench", "-o RESULTS.csv is required");
   if (opt.jobs != 1) throw InputError("--jobs", "bench --lifelong runs one run at a time");
-  for (const char* flag : {"--shard", "--param", "--layout", "--time-limit"}) {
+  for (const char* flag : {"--shard", "--param", "--layout", "--time-limit", "--execution",
+                           "--stalls", "--mode", "--max-accel", "--max-speed"}) {
     if (sub.count(flag) > 0) throw InputError(flag, "is not an option of bench --lifelong");
   }
   if (opt.tasks < 1) throw InputError("--tasks", "must be positive");
@@ -201,24 +262,54 @@ int runBench(const BenchOptions& opt) {
   }
   if (opt.jobs < 1 || opt.jobs > 1024) throw InputError("--jobs", "must be between 1 and 1024");
   const bench::Shard shard = bench::parseShard(opt.shard);
+  if (hasExecutionFlags(opt) && !opt.simulate) {
+    throw InputError(!opt.execution.empty() ? "--execution"
+                     : !opt.stalls.empty()  ? "--stalls"
+                     : !opt.mode.empty()    ? "--mode"
+                     : opt.maxAccel != 0.0  ? "--max-accel"
+                                            : "--max-speed",
+                     "executes the plans, so it needs --simulate");
+  }
+  const sim::SimOptions simOptions = simOptionsOf(opt);
   const auto maps = loadMaps(bench::parseNameList(opt.maps, "--maps"), opt.mapDir);
   const bench::Sweep sweep = parseSweep(opt);
   probeInstances(sweep, maps);
-  bench::RunSettings settings{opt.timeLimit, opt.simulate, cli::parseParamSettings(opt.params)};
+  bench::RunSettings settings{opt.timeLimit, opt.simulate, cli::parseParamSettings(opt.params),
+                              simOptions, sweep.cases};
   checkParams(settings.params, sweep.algorithms);
   const std::vector<bench::RunKey> mine = bench::shardOf(bench::runList(sweep), shard);
+  const bool withExecution = !sweep.cases.empty();
 
   bench::ExistingOutput existing;
   if (!opt.output.empty()) {
     if (fs::is_directory(opt.output)) throw InputError("-o", "'" + opt.output + "' is a folder");
-    existing = bench::scanOutput(opt.output);
+    existing = bench::scanOutput(opt.output, withExecution);
   }
-  std::vector<bench::RunKey> todo;
+  // A run is to do when any of its rows is missing; only the missing cases are executed.
+  std::vector<bench::Work> todo;
+  std::size_t rowsMine = 0, rowsTodo = 0;
   for (const bench::RunKey& k : mine) {
-    if (!existing.done.contains(k.id())) todo.push_back(k);
+    bench::Work w{k, {}};
+    bool missing = false;
+    if (!withExecution) {
+      missing = !existing.done.contains(bench::rowId(k, nullptr));
+      ++rowsMine;
+      rowsTodo += missing ? 1 : 0;
+    }
+    for (std::size_t c = 0; c < sweep.cases.size(); ++c) {
+      ++rowsMine;
+      if (existing.done.contains(bench::rowId(k, &sweep.cases[c]))) continue;
+      w.cases.push_back(c);
+      missing = true;
+      ++rowsTodo;
+    }
+    if (missing) todo.push_back(std::move(w));
   }
   if (opt.list) {
-    for (const bench::RunKey& k : todo) std::cout << k.id() << "\n";
+    for (const bench::Work& w : todo) {
+      if (!withExecution) std::cout << bench::rowId(w.key, nullptr) << "\n";
+      for (std::size_t c : w.cases) std::cout << bench::rowId(w.key, &sweep.cases[c]) << "\n";
+    }
     return kExitOk;
   }
 
@@ -228,10 +319,10 @@ int runBench(const BenchOptions& opt) {
     std::cerr << "bench: dropped the torn last line of " << opt.output << "\n";
   }
   bench::CsvAppender output(opt.output);
-  if (!existing.hasHeader) output.append(bench::headerLine());
-  const std::size_t skipped = mine.size() - todo.size();
+  if (!existing.hasHeader) output.append(bench::headerLine(withExecution));
+  const std::size_t skipped = rowsMine - rowsTodo;
   if (skipped > 0) {
-    std::cerr << "bench: " << skipped << " of " << mine.size() << " runs already in " << opt.output
+    std::cerr << "bench: " << skipped << " of " << rowsMine << " runs already in " << opt.output
               << ", skipped\n";
   }
 
@@ -242,6 +333,11 @@ int runBench(const BenchOptions& opt) {
   std::cout << "bench: " << totals.runs << " runs (" << skipped << " skipped), " << totals.solved
             << " solved, " << totals.invalid << " invalid";
   if (opt.simulate) std::cout << ", " << totals.contacts << " with contacts";
+  if (withExecution) {
+    std::cout << " (timed " << totals.timedContacts << " of " << totals.timedSimulated
+              << " executions, ordered " << totals.orderedContacts << " of "
+              << totals.orderedSimulated << ")";
+  }
   std::cout << "; rows in " << opt.output << "\n";
   return kExitOk;
 }
@@ -264,6 +360,18 @@ void addBenchCommand(CLI::App& app, Registry& registry) {
                   "KEY=VALUE: a planner parameter, set on each planner of --algos that has it "
                   "(repeatable; see plan --algo X --help-params)");
   sub->add_flag("--simulate", opt->simulate, "Execute each solved plan in Box2D, count contacts");
+  sub->add_option("--execution", opt->execution,
+                  "--simulate: timed, ordered or timed,ordered (a row per plan and execution; "
+                  "default timed), as simulate --execution");
+  sub->add_option("--stalls", opt->stalls,
+                  "--simulate: P:DMIN:DMAX:SEED[,P:DMIN:DMAX:SEED...], stall levels as simulate "
+                  "--stalls (a row per level); a row's stall seed is SEED + its instance seed");
+  sub->add_option("--mode", opt->mode, "--simulate: detect (default) or physical, as simulate")
+      ->check(CLI::IsMember({"detect", "physical"}));
+  sub->add_option("--max-accel", opt->maxAccel,
+                  "--simulate --mode physical: each body's acceleration limit (cells/s^2)");
+  sub->add_option("--max-speed", opt->maxSpeed,
+                  "--simulate --mode physical: each body's speed limit (cells/s)");
   sub->add_option("--shard", opt->shard,
                   "K/N: run every N-th run of the full list from the K-th (K from 1)")
       ->capture_default_str();

@@ -23,22 +23,6 @@ struct Found {
   std::string text;  // the line as written, without its newline
 };
 
-// The positions of the key columns, found by name so that other columns may come and go.
-std::array<std::size_t, 5> keyColumns(const std::vector<std::string>& header,
-                                      const std::string& where) {
-  static const std::array<const char*, 5> kNames = {"map", "layout", "agents", "seed", "algorithm"};
-  std::array<std::size_t, 5> at{};
-  for (std::size_t k = 0; k < kNames.size(); ++k) {
-    const auto it = std::find(header.begin(), header.end(), kNames[k]);
-    if (it == header.end()) {
-      throw InputError(where,
-                       std::string("is not a bench results CSV (no '") + kNames[k] + "' column)");
-    }
-    at[k] = static_cast<std::size_t>(it - header.begin());
-  }
-  return at;
-}
-
 std::string shardName(std::size_t shard, int shards) {
   return "shard " + std::to_string(shard + 1) + "/" + std::to_string(shards);
 }
@@ -50,10 +34,19 @@ std::string mergeShards(const std::vector<fs::path>& files, const Sweep& sweep, 
   if (shards < 1 || shards > 1'000'000) {
     throw InputError("--shards", "must be between 1 and 1000000");
   }
-  const std::vector<RunKey> runs = runList(sweep);
+  // Every row of the sweep in order: a run's rows, one per execution case, share its shard.
+  const std::vector<RunKey> sweepRuns = runList(sweep);
+  const std::size_t perRun = std::max<std::size_t>(sweep.cases.size(), 1);
+  std::vector<std::string> runs;
+  for (const RunKey& k : sweepRuns) {
+    if (sweep.cases.empty()) runs.push_back(rowId(k, nullptr));
+    for (const ExecutionCase& c : sweep.cases) runs.push_back(rowId(k, &c));
+  }
   std::unordered_map<std::string, std::size_t> position;
-  for (std::size_t i = 0; i < runs.size(); ++i) position.emplace(runs[i].id(), i);
-  const auto shardOfRun = [&](std::size_t i) { return i % static_cast<std::size_t>(shards); };
+  for (std::size_t i = 0; i < runs.size(); ++i) position.emplace(runs[i], i);
+  const auto shardOfRun = [&](std::size_t i) {
+    return (i / perRun) % static_cast<std::size_t>(shards);
+  };
 
   std::vector<std::optional<Found>> found(runs.size());
   std::vector<std::optional<std::size_t>> fileOfShard(static_cast<std::size_t>(shards));
@@ -77,7 +70,7 @@ std::string mergeShards(const std::vector<fs::path>& files, const Sweep& sweep, 
           name, "has other columns than " + files[0].string() + ": not shards of the same sweep");
     }
     const std::vector<std::string> columns = splitCsvLine(line);
-    const std::array<std::size_t, 5> at = keyColumns(columns, name);
+    const RowIdReader ids(columns, name);
     std::optional<std::size_t> fileShard;
     int lineNo = 1;
     while (std::getline(in, line)) {
@@ -89,12 +82,12 @@ std::string mergeShards(const std::vector<fs::path>& files, const Sweep& sweep, 
         throw InputError(where, "has " + std::to_string(fields.size()) + " fields, expected " +
                                     std::to_string(columns.size()));
       }
-      const std::string id = rowKey(fields, at, where).id();
+      const std::string id = ids.id(fields, where);
       const auto pos = position.find(id);
       if (pos == position.end()) {
         throw InputError(where, "run " + id +
                                     " is not in this sweep (give merge the sweep's --maps, "
-                                    "--agents, --seeds, --algos and --layout)");
+                                    "--agents, --seeds, --algos, --layout and execution flags)");
       }
       std::optional<Found>& slot = found[pos->second];
       if (slot) {
@@ -147,7 +140,7 @@ std::string mergeShards(const std::vector<fs::path>& files, const Sweep& sweep, 
                   std::to_string(missing[s]) + " runs)";
       } else {
         report += files[*fileOfShard[s]].string() + " (" + shardName(s, shards) + ") lacks " +
-                  std::to_string(missing[s]) + " runs, the first " + runs[*firstMissing[s]].id();
+                  std::to_string(missing[s]) + " runs, the first " + runs[*firstMissing[s]];
       }
     }
     for (std::size_t fi : rowless) report += "; " + files[fi].string() + " holds no row";
@@ -199,8 +192,10 @@ void addBenchMergeCommand(CLI::App& bench, Registry& registry,
     const bench::Sweep sweep = sweepOf();
     const std::string text = bench::mergeShards(files, sweep, shards);
     writeFileAtomically(opt->output, text);
-    std::cout << "bench merge: " << bench::runList(sweep).size() << " runs from " << files.size()
-              << " files (" << shards << " shards) into " << opt->output << "\n";
+    std::cout << "bench merge: "
+              << bench::runList(sweep).size() * std::max<std::size_t>(sweep.cases.size(), 1)
+              << " runs from " << files.size() << " files (" << shards << " shards) into "
+              << opt->output << "\n";
     return kExitOk;
   });
 }

@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -7,6 +6,7 @@
 
 #include "commands.hpp"
 #include "inputs.hpp"
+#include "sim_flags.hpp"
 #include "wfsim/dependency_graph.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/sim/simulator.hpp"
@@ -15,48 +15,6 @@
 namespace wfsim::cli {
 
 namespace {
-
-// The fields of "A:B:C", split at the last two colons so that A may hold colons itself.
-std::array<std::string, 3> threeFields(const std::string& text, const std::string& flag,
-                                       const std::string& form) {
-  const std::size_t second = text.rfind(':');
-  const std::size_t first =
-      second == std::string::npos || second == 0 ? std::string::npos : text.rfind(':', second - 1);
-  if (first == std::string::npos)
-    throw InputError(flag, "'" + text + "' is not of the form " + form);
-  return {text.substr(0, first), text.substr(first + 1, second - first - 1),
-          text.substr(second + 1)};
-}
-
-template <class T>
-T parseNumber(const std::string& text, const std::string& flag, const std::string& what) {
-  T v{};
-  const char* end = text.data() + text.size();
-  auto [ptr, ec] = std::from_chars(text.data(), end, v);
-  if (ec != std::errc() || ptr != end || text.empty())
-    throw InputError(flag, what + " '" + text + "' is not a number");
-  return v;
-}
-
-// "P:DMIN:DMAX:SEED".
-sim::Stalls parseStalls(const std::string& text) {
-  const std::string flag = "--stalls", form = "P:DMIN:DMAX:SEED";
-  const std::size_t last = text.rfind(':');
-  if (last == std::string::npos || last == 0)
-    throw InputError(flag, "'" + text + "' is not of the form " + form);
-  const auto f = threeFields(text.substr(0, last), flag, form);
-  sim::Stalls st{parseNumber<double>(f[0], flag, "the probability"),
-                 parseNumber<double>(f[1], flag, "the shortest stall"),
-                 parseNumber<double>(f[2], flag, "the longest stall"),
-                 parseNumber<std::uint64_t>(text.substr(last + 1), flag, "the seed")};
-  if (!(st.probability >= 0.0 && st.probability <= 1.0))
-    throw InputError(flag, "the probability " + f[0] + " must lie in [0, 1]");
-  if (!(st.minDuration >= 0.0 && std::isfinite(st.minDuration)))
-    throw InputError(flag, "the shortest stall " + f[1] + " must be a finite number >= 0");
-  if (!(st.maxDuration >= st.minDuration && std::isfinite(st.maxDuration)))
-    throw InputError(flag, "the longest stall " + f[2] + " must be finite and >= DMIN");
-  return st;
-}
 
 int agentIndex(const Scenario& s, const std::string& who) {
   for (std::size_t i = 0; i < s.agents.size(); ++i) {
@@ -132,9 +90,7 @@ void addSimulateCommand(CLI::App& app, Registry& registry) {
                   "fastest and median build time, and do not simulate (a benchmark)")
       ->check(CLI::Range(1, 1000));
   registry.add(sub, [opt] {
-    if (opt->execution != "timed" && opt->execution != "ordered")
-      throw InputError("--execution", "'" + opt->execution + "' is not timed or ordered");
-    const bool ordered = opt->execution == "ordered";
+    const bool ordered = parseExecution(opt->execution) == sim::Execution::kOrdered;
     if (!opt->executedPlan.empty() && !(ordered && opt->mode == "detect"))
       throw InputError("--executed-plan", "needs --execution ordered in detect mode");
     if (opt->graphOnly > 0 && !ordered)
@@ -146,15 +102,10 @@ void addSimulateCommand(CLI::App& app, Registry& registry) {
     o.mode = opt->mode == "physical" ? sim::Mode::kPhysical : sim::Mode::kDetect;
     for (const std::string& d : opt->delays) {
       const auto f = threeFields(d, "--delay", "AGENT:T:D");
-      o.delays.push_back({agentIndex(s, f[0]), parseNumber<double>(f[1], "--delay", "the time"),
-                          parseNumber<double>(f[2], "--delay", "the duration")});
+      o.delays.push_back({agentIndex(s, f[0]), parseDoubleField(f[1], "--delay", "the time"),
+                          parseDoubleField(f[2], "--delay", "the duration")});
     }
-    if (!opt->slowdown.empty()) {
-      const auto f = threeFields(opt->slowdown, "--slowdown", "P:FACTOR:SEED");
-      o.slowdown = sim::Slowdown{parseNumber<double>(f[0], "--slowdown", "the probability"),
-                                 parseNumber<double>(f[1], "--slowdown", "the factor"),
-                                 parseNumber<std::uint64_t>(f[2], "--slowdown", "the seed")};
-    }
+    if (!opt->slowdown.empty()) o.slowdown = parseSlowdown(opt->slowdown);
     if (!opt->stalls.empty()) o.stalls = parseStalls(opt->stalls);
     o.execution = ordered ? sim::Execution::kOrdered : sim::Execution::kTimed;
     if (ordered) {

@@ -26,6 +26,10 @@ struct SimOptions {
   long long maxSteps = 50'000'000;  // a longer run is refused as bad input rather than hang
 };
 
+// Throws InputError naming the flag of the first bad option (step rate, tolerance, body limits
+// outside physical mode), as simulate() does before it starts.
+void checkSimOptions(const SimOptions& options);
+
 // The schedule must be in scenario order (matchScheduleToScenario). Throws InputError for bad
 // options or a malformed schedule.
 SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions& options);
