@@ -135,5 +135,41 @@ TEST_F(BenchMerge, BadArgumentsAreRejected) {
   expectRejected(merge(shard(1) + " " + shard(2) + " " + shard(3), "--shards 0"), "--shards");
 }
 
+// With execution cases a run's rows (one per case) stay together in its shard, and merge takes the
+// sweep's execution flags; without them the rows are not of the sweep.
+TEST(BenchMergeExecution, RowsOfARunShareItsShard) {
+  testing::TempDir dir;
+  const std::string flags =
+      "--maps empty-64-64 --agents 8 --seeds 1 --algos naive,c-repair --simulate "
+      "--execution timed,ordered --stalls 0.2:1:5:0";
+  std::string files;
+  for (int k = 1; k <= 2; ++k) {
+    const std::string shard = (dir / ("shard-" + std::to_string(k) + ".csv")).string();
+    const auto s = runWfsim("bench " + flags + " --shard " + std::to_string(k) + "/2 -o " + shard);
+    ASSERT_EQ(s.exitCode, 0) << s.out;
+    EXPECT_EQ(testing::readCsv(shard).rows.size(), 2u);
+    files = shard + " " + files;
+  }
+  const std::string merged = (dir / "merged.csv").string();
+  const auto r = runWfsim("bench merge " + flags + " " + files + "-o " + merged);
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("4 runs from 2 files"), std::string::npos) << r.out;
+  const testing::Csv csv = testing::readCsv(merged);
+  ASSERT_EQ(csv.rows.size(), 4u);
+  const char* expected[][2] = {
+      {"naive", "timed"}, {"naive", "ordered"}, {"c-repair", "timed"}, {"c-repair", "ordered"}};
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(csv.rows[i].at("algorithm"), expected[i][0]);
+    EXPECT_EQ(csv.rows[i].at("execution"), expected[i][1]);
+    EXPECT_EQ(csv.rows[i].at("stall_seed"), "1");
+  }
+  const auto plain = runWfsim(
+      "bench merge --maps empty-64-64 --agents 8 --seeds 1 --algos "
+      "naive,c-repair " +
+      files + "-o " + merged + ".2");
+  EXPECT_EQ(plain.exitCode, 2) << plain.out;
+  EXPECT_NE(plain.out.find("is not in this sweep"), std::string::npos) << plain.out;
+}
+
 }  // namespace
 }  // namespace wfsim

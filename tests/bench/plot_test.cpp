@@ -216,6 +216,52 @@ TEST(Plot, LifelongTableAndFigureAgainstTheTaskRate) {
   EXPECT_GT(std::filesystem::file_size(dir / "l.png"), 10000u);
 }
 
+// A bench --simulate --execution CSV: the table holds per map, mode and stall level the timed and
+// ordered runs with contacts, the ordered runs where every robot arrived and the mean overheads and
+// hold time; -o draws its figure.
+TEST(Plot, ExecutionTableAndFigurePerStallLevel) {
+  if (!havePython()) GTEST_SKIP() << "no /usr/bin/python3";
+  testing::TempDir dir;
+  std::string text =
+      "map,layout,agents,seed,algorithm,solved,runtime,flowtime,makespan,lb_flowtime,lb_makespan,"
+      "flowtime_ratio,makespan_ratio,verdict,conflicts,errors,robot_contacts,wall_contacts,"
+      "sim_time,wall_time,time_limit_hit,execution,sim_mode,stall_probability,stall_min,"
+      "stall_max,stall_seed,executed_flowtime,executed_makespan,executed_flowtime_over_planned,"
+      "executed_makespan_over_planned,held_time,dependencies,graph_build_time,all_reached,"
+      "message\n";
+  auto row = [](int seed, const std::string& execution, const std::string& p, int contacts,
+                double overhead, double held) {
+    std::ostringstream out;
+    out << "m,random,10," << seed << ",c-repair,true,0.01,100,20,90,18,1.1,1.1,valid,0,0,"
+        << contacts << ",0,0.5,0.01,false," << execution << ",detect," << p << ",1,5," << seed
+        << "," << 100 * overhead << ",25," << overhead << ",1.25," << held << ","
+        << (execution == "ordered" ? "40,0.001" : ",") << ",true,\n";
+    return out.str();
+  };
+  for (int seed = 1; seed <= 2; ++seed) {
+    text += row(seed, "timed", "0.05", seed - 1, 1.0 + 0.1 * seed, 0);
+    text += row(seed, "ordered", "0.05", 0, 1.1 + 0.1 * seed, 10.0 * seed);
+    text += row(seed, "timed", "0.2", 3, 1.5, 0);
+    text += row(seed, "ordered", "0.2", 0, 1.7, 50);
+  }
+  text += row(2, "ordered", "0.2", 9, 9, 9);  // listed twice: counts once
+  testing::writeText(dir / "e.csv", text);
+  const auto t = runPlot((dir / "e.csv").string() + " --table");
+  ASSERT_EQ(t.exitCode, 0) << t.out;
+  EXPECT_NE(t.out.find("| m | detect | 0.05 | [1, 5] | 2 | 1 | 0 | 2/2 | 1.150 | 1.250 | 15.0 |"),
+            std::string::npos)
+      << t.out;
+  EXPECT_NE(t.out.find("| m | detect | 0.2 | [1, 5] | 2 | 2 | 0 | 2/2 | 1.500 | 1.700 | 50.0 |"),
+            std::string::npos)
+      << t.out;
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "python3-matplotlib is not installed";
+  }
+  const auto f = runPlot((dir / "e.csv").string() + " -o " + (dir / "e.png").string());
+  ASSERT_EQ(f.exitCode, 0) << f.out;
+  EXPECT_GT(std::filesystem::file_size(dir / "e.png"), 10000u);
+}
+
 TEST(Plot, BadInputGivesOneLineAndExitTwo) {
   if (!havePython()) GTEST_SKIP() << "no /usr/bin/python3";
   testing::TempDir dir;

@@ -130,6 +130,95 @@ TEST(BenchSweep, SimulateFillsTheContactColumns) {
   EXPECT_NE(r.out.find("0 with contacts"), std::string::npos) << r.out;
 }
 
+// bench --simulate --execution timed,ordered --stalls: a row per plan and case. Undisturbed, both
+// executions are the plan; under stalls that make this instance's timed run collide, ordered
+// execution holds instead (no contact, every robot arrives, later than planned). A row is
+// reproducible with simulate and the stall seed SEED + instance seed; a new level resumes.
+TEST(BenchSweep, ExecutionColumnsCompareTimedAndOrderedUnderStalls) {
+  testing::TempDir dir;
+  const std::string out = (dir / "exec.csv").string();
+  const std::string sweep =
+      "bench --maps empty-64-64 --agents 12 --seeds 3 --algos c-repair --simulate "
+      "--execution timed,ordered -o " +
+      out + " --stalls 0:2:6:0,0.3:2:6:0";
+  const auto r = runWfsim(sweep);
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("(timed 1 of 2 executions, ordered 0 of 2)"), std::string::npos) << r.out;
+  const testing::Csv csv = testing::readCsv(out);
+  EXPECT_EQ(csv.malformed, 0);
+  ASSERT_EQ(csv.rows.size(), 4u);
+  EXPECT_EQ(csv.header.back(), "message");
+  const char* executions[] = {"timed", "ordered", "timed", "ordered"};
+  for (std::size_t i = 0; i < 4; ++i) {
+    const testing::CsvRow& row = csv.rows[i];
+    const std::string what = row.at("execution") + " P " + row.at("stall_probability");
+    ASSERT_EQ(row.at("solved"), "true") << what;
+    EXPECT_EQ(row.at("execution"), executions[i]);
+    EXPECT_EQ(row.at("sim_mode"), "detect");
+    EXPECT_EQ(row.at("stall_probability"), i < 2 ? "0" : "0.3");
+    EXPECT_EQ(row.at("stall_min"), "2");
+    EXPECT_EQ(row.at("stall_max"), "6");
+    EXPECT_EQ(row.at("stall_seed"), "3") << "SEED 0 + instance seed 3";
+    EXPECT_EQ(row.at("all_reached"), "true") << what;
+    EXPECT_EQ(row.at("wall_contacts"), "0") << what;
+    const double planned = std::stod(row.at("flowtime"));
+    const double executed = std::stod(row.at("executed_flowtime"));
+    EXPECT_NEAR(std::stod(row.at("executed_flowtime_over_planned")), executed / planned, 1e-9);
+    EXPECT_NEAR(std::stod(row.at("executed_makespan_over_planned")),
+                std::stod(row.at("executed_makespan")) / std::stod(row.at("makespan")), 1e-9);
+    const bool ordered = row.at("execution") == "ordered";
+    EXPECT_EQ(row.at("dependencies").empty(), !ordered) << what;
+    EXPECT_EQ(row.at("graph_build_time").empty(), !ordered) << what;
+    if (ordered) {
+      EXPECT_GT(std::stoll(row.at("dependencies")), 0) << what;
+      EXPECT_GT(std::stod(row.at("graph_build_time")), 0.0) << what;
+      EXPECT_EQ(row.at("robot_contacts"), "0") << what;
+    }
+    if (i < 2) {
+      EXPECT_NEAR(executed, planned, 1e-6) << what;
+      EXPECT_EQ(row.at("robot_contacts"), "0") << what;
+      EXPECT_EQ(std::stod(row.at("held_time")), 0.0) << what;
+    } else {
+      EXPECT_GT(executed, planned + 1.0) << what;
+      EXPECT_EQ(std::stod(row.at("held_time")) > 0.0, ordered) << what;
+    }
+  }
+  EXPECT_GT(std::stoll(csv.rows[2].at("robot_contacts")), 0) << "the stalled timed run collides";
+
+  // The ordered stalled row again, by hand.
+  const std::string scenario = (dir / "s.yaml").string(), plan = (dir / "p.yaml").string(),
+                    result = (dir / "r.yaml").string();
+  ASSERT_EQ(runWfsim("generate --map " + (testing::scenarioDir() / "empty-64-64.map").string() +
+                     " --agents 12 --seed 3 -o " + scenario)
+                .exitCode,
+            0);
+  ASSERT_EQ(runWfsim("plan " + scenario + " --algo c-repair -o " + plan).exitCode, 0);
+  const auto sim = runWfsim("simulate " + scenario + " " + plan +
+                            " --execution ordered --stalls 0.3:2:6:3 -o " + result);
+  ASSERT_EQ(sim.exitCode, 0) << sim.out;
+  const std::string yaml = testing::readText(result);
+  const std::size_t at = yaml.find("\nexecuted_flowtime: ");
+  ASSERT_NE(at, std::string::npos) << yaml.substr(0, 400);
+  EXPECT_NEAR(std::stod(yaml.substr(at + 20)), std::stod(csv.rows[3].at("executed_flowtime")),
+              1e-9);
+
+  // Another level: only its rows are executed and appended.
+  const auto more = runWfsim(sweep + ",0.1:2:6:0");
+  ASSERT_EQ(more.exitCode, 0) << more.out;
+  EXPECT_NE(more.out.find("2 runs (4 skipped)"), std::string::npos) << more.out;
+  const testing::Csv after = testing::readCsv(out);
+  ASSERT_EQ(after.rows.size(), 6u);
+  EXPECT_EQ(after.rows[4].at("stall_probability"), "0.1");
+  EXPECT_EQ(after.rows[5].at("execution"), "ordered");
+  // Without the execution flags the file's columns are not the sweep's.
+  const auto plain = runWfsim(
+      "bench --maps empty-64-64 --agents 12 --seeds 3 --algos c-repair "
+      "--simulate -o " +
+      out);
+  EXPECT_EQ(plain.exitCode, 2) << plain.out;
+  EXPECT_NE(plain.out.find("header differs"), std::string::npos) << plain.out;
+}
+
 // bench --lifelong: planners x robots x task rates x seeds, every task delivered and every plan
 // valid; a row is the `wfsim lifelong` run of the scenario `generate --tasks` draws; a finished
 // sweep is skipped when run again.
