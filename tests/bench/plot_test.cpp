@@ -225,15 +225,15 @@ TEST(Plot, ExecutionTableAndFigurePerStallLevel) {
   std::string text =
       "map,layout,agents,seed,algorithm,solved,runtime,flowtime,makespan,lb_flowtime,lb_makespan,"
       "flowtime_ratio,makespan_ratio,verdict,conflicts,errors,robot_contacts,wall_contacts,"
-      "sim_time,wall_time,time_limit_hit,execution,sim_mode,stall_probability,stall_min,"
-      "stall_max,stall_seed,executed_flowtime,executed_makespan,executed_flowtime_over_planned,"
-      "executed_makespan_over_planned,held_time,dependencies,graph_build_time,all_reached,"
-      "message\n";
+      "sim_time,wall_time,time_limit_hit,execution,sim_mode,max_accel,max_speed,stall_probability,"
+      "stall_min,stall_max,stall_seed,executed_flowtime,executed_makespan,"
+      "executed_flowtime_over_planned,executed_makespan_over_planned,held_time,dependencies,"
+      "graph_build_time,all_reached,message\n";
   auto row = [](int seed, const std::string& execution, const std::string& p, int contacts,
                 double overhead, double held) {
     std::ostringstream out;
     out << "m,random,10," << seed << ",c-repair,true,0.01,100,20,90,18,1.1,1.1,valid,0,0,"
-        << contacts << ",0,0.5,0.01,false," << execution << ",detect," << p << ",1,5," << seed
+        << contacts << ",0,0.5,0.01,false," << execution << ",detect,0,0," << p << ",1,5," << seed
         << "," << 100 * overhead << ",25," << overhead << ",1.25," << held << ","
         << (execution == "ordered" ? "40,0.001" : ",") << ",true,\n";
     return out.str();

@@ -155,6 +155,7 @@ TEST(BenchSweep, ExecutionColumnsCompareTimedAndOrderedUnderStalls) {
     ASSERT_EQ(row.at("solved"), "true") << what;
     EXPECT_EQ(row.at("execution"), executions[i]);
     EXPECT_EQ(row.at("sim_mode"), "detect");
+    EXPECT_EQ(row.at("max_accel"), "0");
     EXPECT_EQ(row.at("stall_probability"), i < 2 ? "0" : "0.3");
     EXPECT_EQ(row.at("stall_min"), "2");
     EXPECT_EQ(row.at("stall_max"), "6");

@@ -68,6 +68,8 @@ const std::vector<std::string>& columns(bool withExecution) {
   // The row's case, then what its execution gave against the plan.
   static const std::vector<std::string> kExecution = {"execution",
                                                       "sim_mode",
+                                                      "max_accel",
+                                                      "max_speed",
                                                       "stall_probability",
                                                       "stall_min",
                                                       "stall_max",
@@ -196,8 +198,9 @@ std::string csvField(const std::string& text) {
 RowIdReader::RowIdReader(const std::vector<std::string>& header, const std::string& where) {
   static const std::array<const char*, 5> kKey = {"map", "layout", "agents", "seed", "algorithm"};
   // In the order of ExecutionCase::fields.
-  static const std::array<const char*, 6> kCase = {"execution", "sim_mode",  "stall_probability",
-                                                   "stall_min", "stall_max", "stall_seed"};
+  static const std::array<const char*, 8> kCase = {"execution", "sim_mode",          "max_accel",
+                                                   "max_speed", "stall_probability", "stall_min",
+                                                   "stall_max", "stall_seed"};
   const auto at = [&](const char* name) -> std::optional<std::size_t> {
     const auto it = std::find(header.begin(), header.end(), name);
     if (it == header.end()) return std::nullopt;

@@ -62,7 +62,7 @@ class RowIdReader {
 
  private:
   std::array<std::size_t, 5> key_{};
-  std::optional<std::array<std::size_t, 6>> case_;
+  std::optional<std::array<std::size_t, 8>> case_;
 };
 // The shortest text that reads back as exactly this double.
 std::string formatNumber(double value);

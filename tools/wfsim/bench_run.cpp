@@ -31,10 +31,8 @@ void validateOneShotInto(Row& row, const Scenario& scenario, Plan& plan) {
   validateInto(row, scenario, plan);
 }
 
-// One execution of a solved plan into its row: the case's execution and stalls on the sweep's
-// options.
-void executeInto(Row& row, const Scenario& scenario, const Plan& plan,
-                 const RunSettings& settings) {
+// One execution of a solved plan into its row, as its case says.
+void executeInto(Row& row, const Scenario& scenario, const Plan& plan) {
   const ExecutionCase& c = *row.executionCase;
   const bool ordered = c.execution == "ordered";
   if (ordered && row.verdict != "valid") {
@@ -42,13 +40,8 @@ void executeInto(Row& row, const Scenario& scenario, const Plan& plan,
     row.message = joinMessages(row.message, "simulate: ordered execution needs a valid plan");
     return;
   }
-  sim::SimOptions options = settings.simOptions;
-  options.execution = ordered ? sim::Execution::kOrdered : sim::Execution::kTimed;
-  if (c.stalled) {
-    options.stalls =
-        sim::Stalls{c.stallProbability, c.stallMin, c.stallMax, c.stallSeed(row.key.seed)};
-  }
-  const std::optional<sim::SimResult> r = simulateInto(row, scenario, plan, options);
+  const std::optional<sim::SimResult> r =
+      simulateInto(row, scenario, plan, simOptionsOf(c, row.key.seed));
   if (!r) return;
   row.plannedFlowtime = r->plannedFlowtime;
   row.plannedMakespan = r->plannedMakespan;
@@ -70,12 +63,25 @@ std::vector<Row> rowsOf(Row row, const Scenario* scenario, const Plan* plan,
   for (std::size_t c : cases) {
     Row& r = rows.emplace_back(row);
     r.executionCase = settings.cases.at(c);
-    if (scenario && plan) executeInto(r, *scenario, *plan, settings);
+    if (scenario && plan) executeInto(r, *scenario, *plan);
   }
   return rows;
 }
 
 }  // namespace
+
+sim::SimOptions simOptionsOf(const ExecutionCase& c, std::uint64_t instanceSeed) {
+  sim::SimOptions options;
+  options.mode = c.mode == "physical" ? sim::Mode::kPhysical : sim::Mode::kDetect;
+  options.maxAccel = c.maxAccel;
+  options.maxSpeed = c.maxSpeed;
+  options.execution = c.execution == "ordered" ? sim::Execution::kOrdered : sim::Execution::kTimed;
+  if (c.stalled) {
+    options.stalls =
+        sim::Stalls{c.stallProbability, c.stallMin, c.stallMax, c.stallSeed(instanceSeed)};
+  }
+  return options;
+}
 
 std::vector<Row> runOne(const RunKey& key, const LoadedMap& map, const RunSettings& settings,
                         const std::vector<std::size_t>& cases) {

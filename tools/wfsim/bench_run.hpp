@@ -18,8 +18,6 @@ struct RunSettings {
   bool simulate = false;
   // --param: each set on the planners that declare it.
   std::vector<cli::ParamSetting> params;
-  // --simulate's options for every case (mode, body limits); a case adds execution and stalls.
-  sim::SimOptions simOptions;
   // Empty: one row per run, timed, undisturbed, without execution columns.
   std::vector<ExecutionCase> cases;
 };
@@ -30,6 +28,9 @@ struct LoadedMap {
   std::string file;  // the name a generated scenario refers to
   GridMap map;
 };
+
+// The simulator's options of a case, for the instance of that seed.
+sim::SimOptions simOptionsOf(const ExecutionCase& c, std::uint64_t instanceSeed);
 
 // The rows of one run: one, or with settings.cases one per case index of `cases` (the plan is
 // made once), in that order.

@@ -43,13 +43,14 @@ std::string RunKey::id() const {
 }
 
 std::vector<std::string> ExecutionCase::fields(std::uint64_t instanceSeed) const {
-  if (!stalled) return {execution, mode, "", "", "", ""};
-  return {execution,
-          mode,
-          formatNumber(stallProbability),
-          formatNumber(stallMin),
-          formatNumber(stallMax),
-          std::to_string(stallSeed(instanceSeed))};
+  std::vector<std::string> f = {execution, mode, formatNumber(maxAccel), formatNumber(maxSpeed)};
+  if (!stalled) {
+    f.insert(f.end(), 4, "");
+  } else {
+    f.insert(f.end(), {formatNumber(stallProbability), formatNumber(stallMin),
+                       formatNumber(stallMax), std::to_string(stallSeed(instanceSeed))});
+  }
+  return f;
 }
 
 std::string rowId(const RunKey& key, const ExecutionCase* executionCase) {

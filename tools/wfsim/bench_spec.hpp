@@ -40,6 +40,8 @@ Shard parseShard(const std::string& text);
 struct ExecutionCase {
   std::string execution = "timed";  // timed | ordered
   std::string mode = "detect";      // detect | physical, the same for every case of a sweep
+  double maxAccel = 0.0;            // physical mode's body limits, 0 for none (likewise)
+  double maxSpeed = 0.0;
   bool stalled = false;
   double stallProbability = 0.0;
   double stallMin = 0.0;
@@ -49,8 +51,8 @@ struct ExecutionCase {
   // A row's stalls are drawn with SEED + the instance seed (wrapping): reproducible per row, and
   // the same draws for timed and ordered execution and for every stall level of one instance.
   std::uint64_t stallSeed(std::uint64_t instanceSeed) const { return stallSeedBase + instanceSeed; }
-  // The row's execution, sim_mode, stall_probability, stall_min, stall_max and stall_seed
-  // fields, as written (the stall fields are empty when unstalled).
+  // The row's execution, sim_mode, max_accel, max_speed, stall_probability, stall_min,
+  // stall_max and stall_seed fields, as written (the stall fields are empty when unstalled).
   std::vector<std::string> fields(std::uint64_t instanceSeed) const;
 };
 

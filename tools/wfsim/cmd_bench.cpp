@@ -110,16 +110,6 @@ bool hasExecutionFlags(const BenchOptions& opt) {
          opt.maxAccel != 0.0 || opt.maxSpeed != 0.0;
 }
 
-// The sweep's options of the simulator, checked as `simulate` checks them.
-sim::SimOptions simOptionsOf(const BenchOptions& opt) {
-  sim::SimOptions o;
-  o.mode = opt.mode == "physical" ? sim::Mode::kPhysical : sim::Mode::kDetect;
-  o.maxAccel = opt.maxAccel;
-  o.maxSpeed = opt.maxSpeed;
-  sim::checkSimOptions(o);
-  return o;
-}
-
 // Every stall level (or none) times every execution, the executions of one level next to each
 // other; empty without execution flags.
 std::vector<bench::ExecutionCase> parseCases(const BenchOptions& opt) {
@@ -143,6 +133,8 @@ std::vector<bench::ExecutionCase> parseCases(const BenchOptions& opt) {
       bench::ExecutionCase& c = cases.emplace_back();
       c.execution = e;
       c.mode = mode;
+      c.maxAccel = opt.maxAccel;
+      c.maxSpeed = opt.maxSpeed;
       if (st) {
         c.stalled = true;
         c.stallProbability = st->probability;
@@ -270,12 +262,13 @@ int runBench(const BenchOptions& opt) {
                                             : "--max-speed",
                      "executes the plans, so it needs --simulate");
   }
-  const sim::SimOptions simOptions = simOptionsOf(opt);
   const auto maps = loadMaps(bench::parseNameList(opt.maps, "--maps"), opt.mapDir);
   const bench::Sweep sweep = parseSweep(opt);
+  // The mode and body limits (the same in every case), checked as `simulate` checks them.
+  if (!sweep.cases.empty()) sim::checkSimOptions(bench::simOptionsOf(sweep.cases.front(), 0));
   probeInstances(sweep, maps);
   bench::RunSettings settings{opt.timeLimit, opt.simulate, cli::parseParamSettings(opt.params),
-                              simOptions, sweep.cases};
+                              sweep.cases};
   checkParams(settings.params, sweep.algorithms);
   const std::vector<bench::RunKey> mine = bench::shardOf(bench::runList(sweep), shard);
   const bool withExecution = !sweep.cases.empty();
