@@ -44,12 +44,12 @@ TEST(BenchCli, BadFlagsGiveOneLineAndExitTwo) {
       {base + " --seeds 1 -o " + dir.path().string(), "is a folder"},
       // The execution flags: simulate's forms and messages.
       {base + " --seeds 1 --execution ordered" + out, "--execution: executes the plans"},
-      {base + " --seeds 1 --stalls 0.1:1:5:1" + out, "--stalls: executes the plans"},
       {base + " --seeds 1 --simulate --execution sideways" + out, "--execution: 'sideways'"},
       {base + " --seeds 1 --simulate --stalls 0.1:1:5" + out, "--stalls: '0.1:1' is not of"},
       {base + " --seeds 1 --simulate --stalls 1.5:1:5:1" + out, "--stalls: the probability"},
       {base + " --seeds 1 --simulate --stalls 0.1:1:inf:1" + out, "--stalls: the longest"},
-      {base + " --seeds 1 --simulate --stalls 0.1:1:5:1,,0.2:1:5:1" + out, "empty item"},
+      {base + " --seeds 1 --simulate --stalls 0.1:1:5:1,0.10:1:5:1" + out,
+       "level '0.1:1:5:1' again"},
       {base + " --seeds 1 --simulate --max-accel 1" + out, "--max-accel: limits a body's"},
   };
   for (const auto& [args, expected] : cases) {

@@ -123,8 +123,17 @@ std::vector<bench::ExecutionCase> parseCases(const BenchOptions& opt) {
   std::vector<std::optional<sim::Stalls>> levels = {std::nullopt};
   if (!opt.stalls.empty()) {
     levels.clear();
-    for (const std::string& spec : bench::parseNameList(opt.stalls, "--stalls")) {
-      levels.emplace_back(parseStalls(spec));
+    std::vector<std::string> specs = bench::parseNameList(opt.stalls, "--stalls");
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      const sim::Stalls st = parseStalls(specs[i]);
+      for (std::size_t j = 0; j < i; ++j) {
+        const sim::Stalls& o = *levels[j];
+        if (o.probability == st.probability && o.minDuration == st.minDuration &&
+            o.maxDuration == st.maxDuration && o.seed == st.seed) {
+          throw InputError("--stalls", "'" + specs[i] + "' is the level '" + specs[j] + "' again");
+        }
+      }
+      levels.emplace_back(st);
     }
   }
   std::vector<bench::ExecutionCase> cases;
