@@ -140,7 +140,7 @@ TEST_F(BenchMerge, BadArgumentsAreRejected) {
 TEST(BenchMergeExecution, RowsOfARunShareItsShard) {
   testing::TempDir dir;
   const std::string flags =
-      "--maps empty-64-64 --agents 8 --seeds 1 --algos naive,c-repair --simulate "
+      "--maps empty-64-64 --agents 8 --seeds 1 --algos aa-repair,c-repair --simulate "
       "--execution timed,ordered --stalls 0.2:1:5:0";
   std::string files;
   for (int k = 1; k <= 2; ++k) {
@@ -156,8 +156,10 @@ TEST(BenchMergeExecution, RowsOfARunShareItsShard) {
   EXPECT_NE(r.out.find("4 runs from 2 files"), std::string::npos) << r.out;
   const testing::Csv csv = testing::readCsv(merged);
   ASSERT_EQ(csv.rows.size(), 4u);
-  const char* expected[][2] = {
-      {"naive", "timed"}, {"naive", "ordered"}, {"c-repair", "timed"}, {"c-repair", "ordered"}};
+  const char* expected[][2] = {{"aa-repair", "timed"},
+                               {"aa-repair", "ordered"},
+                               {"c-repair", "timed"},
+                               {"c-repair", "ordered"}};
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(csv.rows[i].at("algorithm"), expected[i][0]);
     EXPECT_EQ(csv.rows[i].at("execution"), expected[i][1]);
@@ -165,7 +167,7 @@ TEST(BenchMergeExecution, RowsOfARunShareItsShard) {
   }
   const auto plain = runWfsim(
       "bench merge --maps empty-64-64 --agents 8 --seeds 1 --algos "
-      "naive,c-repair " +
+      "aa-repair,c-repair " +
       files + "-o " + merged + ".2");
   EXPECT_EQ(plain.exitCode, 2) << plain.out;
   EXPECT_NE(plain.out.find("is not in this sweep"), std::string::npos) << plain.out;

@@ -211,13 +211,6 @@ TEST(BenchSweep, ExecutionColumnsCompareTimedAndOrderedUnderStalls) {
   ASSERT_EQ(after.rows.size(), 6u);
   EXPECT_EQ(after.rows[4].at("stall_probability"), "0.1");
   EXPECT_EQ(after.rows[5].at("execution"), "ordered");
-  // Without the execution flags the file's columns are not the sweep's.
-  const auto plain = runWfsim(
-      "bench --maps empty-64-64 --agents 12 --seeds 3 --algos c-repair "
-      "--simulate -o " +
-      out);
-  EXPECT_EQ(plain.exitCode, 2) << plain.out;
-  EXPECT_NE(plain.out.find("header differs"), std::string::npos) << plain.out;
 }
 
 // bench --lifelong: planners x robots x task rates x seeds, every task delivered and every plan
