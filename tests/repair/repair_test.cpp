@@ -308,6 +308,83 @@ TEST(Repair, NotWellFormedFailsCleanlyNamingTheAgent) {
   }
 }
 
+// The fallback option (not in the paper): agents whose repaired arrival exceeds K times their
+// travel time are planned by SIPP against the same fixed trajectories. On small crowded random
+// instances the plans stay valid by the validator and the dense sampled oracle, and some agents do
+// take the search's trajectory.
+TEST(Repair, FallbackPlansAreValidOnCrowdedInstances) {
+  Rng rng(4242);
+  const int trials = testing::sanitized() ? 4 : 12;
+  long long replaced = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    const GridMap map = randomMap(rng, 10 + static_cast<int>(rng.below(5)),
+                                  8 + static_cast<int>(rng.below(5)), 0.1);
+    Scenario s;
+    try {
+      s = generateWellFormed(map, "", 12 + static_cast<int>(rng.below(8)), rng.next(),
+                             Layout::kRandom);
+    } catch (const InputError&) {
+      continue;  // too crowded for a well-formed instance
+    }
+    for (const char* algo : {"c-repair", "aa-repair"}) {
+      const std::string what = std::string(algo) + " trial " + std::to_string(trial);
+      const Plan plan = testing::runAlgo(algo, s, {{"fallback", "1.2"}}).plan;
+      ASSERT_TRUE(solved(plan)) << what;
+      const ValidationReport r = validatePlan(s, plan);
+      EXPECT_TRUE(r.valid()) << what << ": "
+                             << (r.conflicts.empty() ? "" : describe(r.conflicts[0], s));
+      const testing::SampledReport o = testing::sampledCheck(s, plan);
+      EXPECT_LT(o.worstDepth, 1e-4) << what << ": " << o.where;
+      replaced += static_cast<long long>(plan.stats.number("fallback_replaced"));
+    }
+  }
+  EXPECT_GE(replaced, 10) << "too few fallbacks for the test to mean anything";
+}
+
+// Where the repair collapses (a crowded shelf floor, most agents waiting at their starts for
+// whole lanes), the fallback lowers the flowtime; off, the plan is the paper's, to the last digit.
+TEST(Repair, FallbackHelpsWhereRepairCollapsesAndOffChangesNothing) {
+  const Scenario s = generateWellFormed(crowdedMap("shelves18"), "", 30, 9, Layout::kRandom);
+  for (const char* algo : {"c-repair", "aa-repair"}) {
+    const Plan paper = testing::runAlgo(algo, s).plan;
+    const Plan with = testing::runAlgo(algo, s, {{"fallback", "2"}}).plan;
+    ASSERT_TRUE(solved(paper) && solved(with)) << algo;
+    EXPECT_GT(paper.stats.number("flowtime_ratio"), 1.5) << algo << ": no collapse to repair";
+    EXPECT_TRUE(validatePlan(s, with).valid()) << algo;
+    EXPECT_LT(with.stats.number("flowtime"), paper.stats.number("flowtime")) << algo;
+    EXPECT_GE(with.stats.number("fallback_replaced"), 1.0) << algo;
+    // A factor no arrival reaches runs the fallback's bookkeeping only: the same trajectories.
+    const Plan never = testing::runAlgo(algo, s, {{"fallback", "1e9"}}).plan;
+    EXPECT_EQ(never.stats.number("fallback_triggered"), 0.0) << algo;
+    ASSERT_EQ(never.schedule.size(), paper.schedule.size());
+    for (std::size_t i = 0; i < paper.schedule.size(); ++i) {
+      const std::vector<Waypoint>& want = paper.schedule[i].trajectory.points;
+      const std::vector<Waypoint>& got = never.schedule[i].trajectory.points;
+      ASSERT_EQ(got.size(), want.size()) << algo << " agent " << i;
+      for (std::size_t k = 0; k < want.size(); ++k) {
+        EXPECT_EQ(got[k].t, want[k].t) << algo << " agent " << i << " waypoint " << k;
+        EXPECT_EQ(got[k].p, want[k].p) << algo << " agent " << i << " waypoint " << k;
+      }
+    }
+    EXPECT_EQ(never.stats.number("flowtime"), paper.stats.number("flowtime")) << algo;
+    EXPECT_FALSE(paper.stats.find("fallback_triggered")) << algo << ": off records no counts";
+  }
+}
+
+TEST(Repair, BadFallbackValuesExitTwoNamingTheParameter) {
+  testing::TempDir dir;
+  testing::writeText(dir / "s.yaml",
+                     "map: {dimensions: [4, 1], obstacles: []}\n"
+                     "agents:\n  - {name: a, start: [0, 0], goal: [3, 0]}\n");
+  for (const char* value : {"-1", "x", "inf", ""}) {
+    const auto r = testing::runWfsim("plan " + (dir / "s.yaml").string() +
+                                     " --algo c-repair --param fallback=" + value);
+    EXPECT_EQ(r.exitCode, 2) << value << ": " << r.out;
+    EXPECT_NE(r.out.find("--param fallback"), std::string::npos) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  }
+}
+
 TEST(Repair, CliWritesAPlanThatValidates) {
   testing::TempDir dir;
   const std::string map = (testing::scenarioDir() / "warehouse-70x46.map").string();

@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <thread>
 
+#include "fallback.hpp"
 #include "planners.hpp"
 #include "wait_adjust.hpp"
 #include "wfsim/grid_search.hpp"
@@ -328,7 +330,10 @@ class RepairPlanner : public Planner {
   std::vector<ParamSpec> parameters() const override {
     return {realParam("delta", 0.1, 0.0, kInfinity, "Wait increment (seconds)", true), orderParam(),
             integerParam("threads", 1, 1, 64,
-                         "Threads for the egocentric searches (the plan is the same for any)")};
+                         "Threads for the egocentric searches (the plan is the same for any)"),
+            realParam("fallback", 0, 0, 1e9,
+                      "K > 0: an agent arriving later than K times its path's travel time is "
+                      "planned by SIPP instead if that arrives earlier (not in the paper; 0 off)")};
   }
 
   PlannerResult solve(const Scenario& scenario, const ParamValues& params,
@@ -349,6 +354,9 @@ class RepairPlanner : public Planner {
     WaitAdjuster adjuster(index, delta, 0.0);
     double lastMotion = 0.0;
     double pathLengthSum = 0.0;
+    std::optional<RepairFallback> fallback;
+    if (params.real("fallback") > 0)
+      fallback.emplace(scenario, index, anyAngle_, params.real("fallback"));
     for (int i : order) {
       const Agent& agent = scenario.agents[i];
       const std::vector<Cell>& path = ego.paths[i];
@@ -363,6 +371,7 @@ class RepairPlanner : public Planner {
           return wfsim::failure(StatusKind::kFailed, failure);
         }
       }
+      if (fallback) fallback->apply(i, path, tr, deadline);
       if (deadline.passed()) return wfsim::failure(StatusKind::kTimeLimit, "time limit hit");
       tr.simplify();  // fewer, longer pieces: a smaller index and a smaller plan
       lastMotion = std::max(lastMotion, tr.endTime());
@@ -387,6 +396,7 @@ class RepairPlanner : public Planner {
     plan.stats.set("backward_shifts", total.backwardShifts);
     plan.stats.set("waits_moved_back", total.waitsMovedBack);
     plan.stats.set("path_length", pathLengthSum);
+    if (fallback) fallback->record(plan);
     return {{StatusKind::kSolved, ""}, std::move(plan)};
   }
 

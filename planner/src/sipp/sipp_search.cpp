@@ -198,6 +198,7 @@ SearchResult SippSearch::runFrom(SafeIntervalSpace& space, Cell start, double st
     std::pop_heap(open_.begin(), open_.end(), later);
     OpenNode node = open_.back();
     open_.pop_back();
+    if (node.f >= bound_) break;  // f bounds every arrival left: none beats the bound
     const int s = node.state;
     if (closed_[s]) continue;
     if (!node.exact) {

@@ -90,6 +90,9 @@ class SippSearch {
   // last, endless one.
   SearchResult runFrom(SafeIntervalSpace& space, Cell start, double startTime, Cell goal,
                        bool restAtGoal, const Deadline& deadline);
+  // From now on the searches give up (kNoPath) once no arrival before `bound` is left; infinite
+  // unless set (repair's fallback knows the arrival it must beat).
+  void setArrivalBound(double bound) { bound_ = bound; }
 
  private:
   struct OpenNode {
@@ -112,6 +115,7 @@ class SippSearch {
   discrete::GridGraph graph_;
   bool anyAngle_;
   double speed_ = 1.0;
+  double bound_ = kInfinity;
   int goal_ = -1;
   std::vector<int> distance_;  // 4-connected steps to the goal, -1 when unreachable
   std::vector<int> queue_;
