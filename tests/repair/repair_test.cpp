@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <sstream>
 
 #include "../../planner/src/repair/wait_adjust.hpp"
@@ -46,6 +47,28 @@ GridMap randomMap(Rng& rng, int w, int h, double density) {
   }
 }
 
+// A well-formed instance with 10..10+spread-1 by 8..8+spread-1 cells and agents..agents+more-1
+// agents on a random map, or nothing when that is too crowded for one.
+std::optional<Scenario> randomInstance(Rng& rng, int spread, double density, int agents, int more) {
+  const GridMap map = randomMap(rng, 10 + static_cast<int>(rng.below(spread)),
+                                8 + static_cast<int>(rng.below(spread)), density);
+  try {
+    return generateWellFormed(map, "", agents + static_cast<int>(rng.below(more)), rng.next(),
+                              Layout::kRandom);
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
+// The validator and the dense sampled oracle both find the plan free of collisions.
+void expectCollisionFree(const Scenario& s, const Plan& plan, const std::string& what) {
+  const ValidationReport r = validatePlan(s, plan);
+  EXPECT_TRUE(r.valid()) << what << ": "
+                         << (r.conflicts.empty() ? "" : describe(r.conflicts[0], s));
+  const testing::SampledReport o = testing::sampledCheck(s, plan);
+  EXPECT_LT(o.worstDepth, 1e-4) << what << ": " << o.where;
+}
+
 // The sweep the issue asks for, at CI size: both maps, N = 50..250, a few seeds.
 class RepairSweep : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
 
@@ -79,15 +102,9 @@ TEST(Repair, RandomSmallInstancesAgainstTheSampledOracle) {
   const int trials = testing::sanitized() ? 6 : 25;
   int ran = 0;
   for (int trial = 0; trial < trials; ++trial) {
-    const GridMap map = randomMap(rng, 10 + static_cast<int>(rng.below(6)),
-                                  8 + static_cast<int>(rng.below(6)), 0.15);
-    Scenario s;
-    try {
-      s = generateWellFormed(map, "", 4 + static_cast<int>(rng.below(8)), rng.next(),
-                             Layout::kRandom);
-    } catch (const InputError&) {
-      continue;  // too crowded for a well-formed instance
-    }
+    const std::optional<Scenario> drawn = randomInstance(rng, 6, 0.15, 4, 8);
+    if (!drawn) continue;
+    const Scenario& s = *drawn;
     ++ran;
     Plan naive = testing::runAlgo("naive", s).plan;
     ASSERT_TRUE(solved(naive));
@@ -98,12 +115,9 @@ TEST(Repair, RandomSmallInstancesAgainstTheSampledOracle) {
                                            {"order", trial % 2 ? "random" : "fifo"}};
         Plan plan = testing::runAlgo(algo, s, params, trial).plan;
         ASSERT_TRUE(solved(plan)) << algo << " delta " << delta << " trial " << trial;
-        const ValidationReport r = validatePlan(s, plan);
-        EXPECT_TRUE(r.valid()) << algo << " delta " << delta << " trial " << trial << ": "
-                               << (r.conflicts.empty() ? "" : describe(r.conflicts[0], s));
-        const testing::SampledReport o = testing::sampledCheck(s, plan);
-        EXPECT_LT(o.worstDepth, 1e-4)
-            << algo << " delta " << delta << " trial " << trial << ": " << o.where;
+        expectCollisionFree(s, plan,
+                            std::string(algo) + " delta " + std::to_string(delta) + " trial " +
+                                std::to_string(trial));
         if (algo[0] == 'c') {
           EXPECT_GE(naive.stats.number("flowtime") + 1e-9, plan.stats.number("flowtime"))
               << "naive cheaper than " << algo << " delta " << delta << " trial " << trial;
@@ -150,11 +164,7 @@ TEST(Repair, CrowdedInstancesWaitNoMoreThanBefore) {
                              std::to_string(c.agents) + " agents, seed " + std::to_string(c.seed);
     const Plan plan = testing::runAlgo(c.algo, s).plan;
     ASSERT_TRUE(solved(plan)) << what;
-    const ValidationReport r = validatePlan(s, plan);
-    EXPECT_TRUE(r.valid()) << what << ": "
-                           << (r.conflicts.empty() ? "" : describe(r.conflicts[0], s));
-    const testing::SampledReport o = testing::sampledCheck(s, plan);
-    EXPECT_LT(o.worstDepth, 1e-4) << what << ": " << o.where;
+    expectCollisionFree(s, plan, what);
     EXPECT_LT(plan.stats.number("flowtime"), c.before) << what << ": waits no less than before";
   }
 }
@@ -317,24 +327,14 @@ TEST(Repair, FallbackPlansAreValidOnCrowdedInstances) {
   const int trials = testing::sanitized() ? 4 : 12;
   long long replaced = 0;
   for (int trial = 0; trial < trials; ++trial) {
-    const GridMap map = randomMap(rng, 10 + static_cast<int>(rng.below(5)),
-                                  8 + static_cast<int>(rng.below(5)), 0.1);
-    Scenario s;
-    try {
-      s = generateWellFormed(map, "", 12 + static_cast<int>(rng.below(8)), rng.next(),
-                             Layout::kRandom);
-    } catch (const InputError&) {
-      continue;  // too crowded for a well-formed instance
-    }
+    const std::optional<Scenario> drawn = randomInstance(rng, 5, 0.1, 12, 8);
+    if (!drawn) continue;
+    const Scenario& s = *drawn;
     for (const char* algo : {"c-repair", "aa-repair"}) {
       const std::string what = std::string(algo) + " trial " + std::to_string(trial);
       const Plan plan = testing::runAlgo(algo, s, {{"fallback", "1.2"}}).plan;
       ASSERT_TRUE(solved(plan)) << what;
-      const ValidationReport r = validatePlan(s, plan);
-      EXPECT_TRUE(r.valid()) << what << ": "
-                             << (r.conflicts.empty() ? "" : describe(r.conflicts[0], s));
-      const testing::SampledReport o = testing::sampledCheck(s, plan);
-      EXPECT_LT(o.worstDepth, 1e-4) << what << ": " << o.where;
+      expectCollisionFree(s, plan, what);
       replaced += static_cast<long long>(plan.stats.number("fallback_replaced"));
     }
   }
@@ -350,7 +350,7 @@ TEST(Repair, FallbackHelpsWhereRepairCollapsesAndOffChangesNothing) {
     const Plan with = testing::runAlgo(algo, s, {{"fallback", "2"}}).plan;
     ASSERT_TRUE(solved(paper) && solved(with)) << algo;
     EXPECT_GT(paper.stats.number("flowtime_ratio"), 1.5) << algo << ": no collapse to repair";
-    EXPECT_TRUE(validatePlan(s, with).valid()) << algo;
+    expectCollisionFree(s, with, algo);
     EXPECT_LT(with.stats.number("flowtime"), paper.stats.number("flowtime")) << algo;
     EXPECT_GE(with.stats.number("fallback_replaced"), 1.0) << algo;
     // A factor no arrival reaches runs the fallback's bookkeeping only: the same trajectories.
