@@ -42,29 +42,23 @@ std::string joinMessages(const std::string& a, const std::string& b) {
   return a.empty() ? b : a + "; " + b;
 }
 
+const std::vector<std::string>& checkColumns() {
+  static const std::vector<std::string> kColumns = {
+      "verdict", "conflicts", "errors", "robot_contacts", "wall_contacts", "sim_time", "wall_time"};
+  return kColumns;
+}
+
 const std::vector<std::string>& columns(bool withExecution) {
-  static const std::vector<std::string> kColumns = {"map",
-                                                    "layout",
-                                                    "agents",
-                                                    "seed",
-                                                    "algorithm",
-                                                    "solved",
-                                                    "runtime",
-                                                    "flowtime",
-                                                    "makespan",
-                                                    "lb_flowtime",
-                                                    "lb_makespan",
-                                                    "flowtime_ratio",
-                                                    "makespan_ratio",
-                                                    "verdict",
-                                                    "conflicts",
-                                                    "errors",
-                                                    "robot_contacts",
-                                                    "wall_contacts",
-                                                    "sim_time",
-                                                    "wall_time",
-                                                    "time_limit_hit",
-                                                    "message"};
+  static const std::vector<std::string> kColumns = [] {
+    std::vector<std::string> all = {"map",           "layout",      "agents",      "seed",
+                                    "algorithm",     "solved",      "runtime",     "flowtime",
+                                    "makespan",      "lb_flowtime", "lb_makespan", "flowtime_ratio",
+                                    "makespan_ratio"};
+    all.insert(all.end(), checkColumns().begin(), checkColumns().end());
+    all.push_back("time_limit_hit");
+    all.push_back("message");
+    return all;
+  }();
   // The row's case, then what its execution gave against the plan.
   static const std::vector<std::string> kExecution = {"execution",
                                                       "sim_mode",
@@ -91,10 +85,14 @@ const std::vector<std::string>& columns(bool withExecution) {
   return withExecution ? kWithExecution : kColumns;
 }
 
-std::string headerLine(const std::vector<std::string>& columnNames) {
+std::string csvLine(const std::vector<std::string>& fields) {
   std::string line;
-  for (const std::string& c : columnNames) line += (line.empty() ? "" : ",") + c;
+  for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + fields[i];
   return line + "\n";
+}
+
+std::string headerLine(const std::vector<std::string>& columnNames) {
+  return csvLine(columnNames);
 }
 
 std::string headerLine(bool withExecution) {
@@ -120,15 +118,9 @@ std::string formatRow(const Row& r) {
                                      formatNumber(r.lbFlowtime),
                                      formatNumber(r.lbMakespan),
                                      optionalNumber(r.flowtimeRatio),
-                                     optionalNumber(r.makespanRatio),
-                                     r.verdict,
-                                     optionalCount(r.conflicts),
-                                     optionalCount(r.errors),
-                                     optionalCount(r.robotContacts),
-                                     optionalCount(r.wallContacts),
-                                     optionalNumber(r.simTime),
-                                     formatNumber(r.wallTime),
-                                     r.timeLimitHit ? "true" : "false"};
+                                     optionalNumber(r.makespanRatio)};
+  appendCheckFields(fields, r);
+  fields.push_back(r.timeLimitHit ? "true" : "false");
   if (r.executionCase) {
     for (const std::string& f : r.executionCase->fields(r.key.seed)) fields.push_back(f);
     const auto over = [](const std::optional<double>& executed,
@@ -146,9 +138,7 @@ std::string formatRow(const Row& r) {
     }
   }
   fields.push_back(quoted(r.message));
-  std::string line;
-  for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + fields[i];
-  return line + "\n";
+  return csvLine(fields);
 }
 
 std::vector<std::string> splitCsvLine(const std::string& line) {

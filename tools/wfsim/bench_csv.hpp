@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench_spec.hpp"
@@ -45,6 +46,14 @@ const std::vector<std::string>& columns(bool withExecution = false);
 std::string headerLine(bool withExecution = false);  // with the newline
 std::string headerLine(const std::vector<std::string>& columnNames);
 std::string formatRow(const Row& row);  // one line, with the newline
+// The fields joined by commas, with the newline (fields already quoted where needed).
+std::string csvLine(const std::vector<std::string>& fields);
+
+// The columns of the checks every row kind records (bench_checks.hpp), in this order, and their
+// fields from a row that has them.
+const std::vector<std::string>& checkColumns();
+template <class RowType>
+void appendCheckFields(std::vector<std::string>& fields, const RowType& r);
 
 // Splits one CSV line (RFC 4180 quoting, no embedded newlines).
 std::vector<std::string> splitCsvLine(const std::string& line);
@@ -105,5 +114,14 @@ class CsvAppender {
   std::filesystem::path path_;
   int fd_ = -1;
 };
+
+template <class RowType>
+void appendCheckFields(std::vector<std::string>& fields, const RowType& r) {
+  for (std::string f : {r.verdict, optionalCount(r.conflicts), optionalCount(r.errors),
+                        optionalCount(r.robotContacts), optionalCount(r.wallContacts),
+                        optionalNumber(r.simTime), formatNumber(r.wallTime)}) {
+    fields.push_back(std::move(f));
+  }
+}
 
 }  // namespace wfsim::bench

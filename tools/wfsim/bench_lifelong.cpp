@@ -60,31 +60,28 @@ std::vector<LifelongKey> lifelongRunList(const LifelongSweep& sweep) {
 }
 
 const std::vector<std::string>& lifelongColumns() {
-  static const std::vector<std::string> kColumns = {"map",
-                                                    "agents",
-                                                    "task_rate",
-                                                    "tasks",
-                                                    "parking",
-                                                    "seed",
-                                                    "algorithm",
-                                                    "complete",
-                                                    "delivered",
-                                                    "throughput",
-                                                    "service_time_mean",
-                                                    "service_time_p95",
-                                                    "task_makespan",
-                                                    "plan_time_per_task_mean",
-                                                    "plan_time_per_task_p99",
-                                                    "plan_time_total",
-                                                    "parking_moves",
-                                                    "verdict",
-                                                    "conflicts",
-                                                    "errors",
-                                                    "robot_contacts",
-                                                    "wall_contacts",
-                                                    "sim_time",
-                                                    "wall_time",
-                                                    "message"};
+  static const std::vector<std::string> kColumns = [] {
+    std::vector<std::string> all = {"map",
+                                    "agents",
+                                    "task_rate",
+                                    "tasks",
+                                    "parking",
+                                    "seed",
+                                    "algorithm",
+                                    "complete",
+                                    "delivered",
+                                    "throughput",
+                                    "service_time_mean",
+                                    "service_time_p95",
+                                    "task_makespan",
+                                    "plan_time_per_task_mean",
+                                    "plan_time_per_task_p99",
+                                    "plan_time_total",
+                                    "parking_moves"};
+    all.insert(all.end(), checkColumns().begin(), checkColumns().end());
+    all.push_back("message");
+    return all;
+  }();
   return kColumns;
 }
 
@@ -100,34 +97,26 @@ std::string formatLifelongRow(const LifelongRow& r) {
   auto count = [m](long long LifelongMetrics::*field) {
     return m ? std::to_string(m->*field) : std::string();
   };
-  const std::vector<std::string> fields = {csvField(r.key.map),
-                                           std::to_string(r.key.agents),
-                                           formatNumber(r.key.taskRate),
-                                           std::to_string(r.key.tasks),
-                                           std::to_string(r.key.parking),
-                                           std::to_string(r.key.seed),
-                                           csvField(r.key.algorithm),
-                                           r.complete ? "true" : "false",
-                                           count(&LifelongMetrics::delivered),
-                                           metric(&LifelongMetrics::throughput),
-                                           metric(&LifelongMetrics::serviceMean),
-                                           metric(&LifelongMetrics::serviceP95),
-                                           metric(&LifelongMetrics::makespan),
-                                           metric(&LifelongMetrics::planMean),
-                                           metric(&LifelongMetrics::planP99),
-                                           metric(&LifelongMetrics::planTotal),
-                                           count(&LifelongMetrics::parkingMoves),
-                                           r.verdict,
-                                           optionalCount(r.conflicts),
-                                           optionalCount(r.errors),
-                                           optionalCount(r.robotContacts),
-                                           optionalCount(r.wallContacts),
-                                           optionalNumber(r.simTime),
-                                           formatNumber(r.wallTime),
-                                           csvField(r.message)};
-  std::string line;
-  for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + fields[i];
-  return line + "\n";
+  std::vector<std::string> fields = {csvField(r.key.map),
+                                     std::to_string(r.key.agents),
+                                     formatNumber(r.key.taskRate),
+                                     std::to_string(r.key.tasks),
+                                     std::to_string(r.key.parking),
+                                     std::to_string(r.key.seed),
+                                     csvField(r.key.algorithm),
+                                     r.complete ? "true" : "false",
+                                     count(&LifelongMetrics::delivered),
+                                     metric(&LifelongMetrics::throughput),
+                                     metric(&LifelongMetrics::serviceMean),
+                                     metric(&LifelongMetrics::serviceP95),
+                                     metric(&LifelongMetrics::makespan),
+                                     metric(&LifelongMetrics::planMean),
+                                     metric(&LifelongMetrics::planP99),
+                                     metric(&LifelongMetrics::planTotal),
+                                     count(&LifelongMetrics::parkingMoves)};
+  appendCheckFields(fields, r);
+  fields.push_back(csvField(r.message));
+  return csvLine(fields);
 }
 
 LifelongRow runLifelongOne(const LifelongKey& key, const LoadedMap& map, bool simulate) {
