@@ -255,6 +255,68 @@ TEST(MotionIndex, AlongAMoveEveryPieceThatCanHitIsVisitedOnce) {
   EXPECT_GT(skipped, 10000);  // and most pieces are not read at all
 }
 
+// The repair asks one move several times (a check, the first free departure, the check of the
+// departure rounded up); MoveQueries answers from one gathering of the buckets and cached
+// forbidden departures, and must give the free functions' answers bit for bit, also after
+// pieces left the index and their ids were reused.
+TEST(MotionIndex, MoveQueriesGiveTheAnswersOfTheFreeFunctions) {
+  Rng rng(4242);
+  const GridMap map(10, 10);
+  int collisions = 0, waits = 0, none = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    MotionIndex index(map.width(), map.height());
+    MoveQueries queries(index);
+    for (int k = 0; k < 12; ++k) {
+      index.add(k, testing::randomTrajectory(rng, map), rng.uniform(0.2, 0.5));
+    }
+    struct Move {
+      Vec2 a, b;
+      double duration, r;
+    };
+    std::vector<Move> moves;
+    for (int q = 0; q < 12; ++q) {
+      const Vec2 a = centerOf(testing::randomCell(rng, map));
+      const Vec2 b = q % 3 ? centerOf(testing::randomCell(rng, map))
+                           : a + Vec2(q % 2 ? 1.0 : 0.0, q % 2 ? 0.0 : 1.0);
+      const double r = q % 2 ? kDefaultRadius : rng.uniform(0.2, 0.5);
+      moves.push_back({a, b, std::max((b - a).norm(), 0.3) * rng.uniform(0.7, 1.5), r});
+    }
+    for (int round = 0; round < 2; ++round) {
+      if (round == 1) {  // replace some agents: their ids are reused, the moves asked again
+        for (int k : {1, 3, 5, 7, 9}) {
+          index.removeAgent(k);
+          index.add(k, testing::randomTrajectory(rng, map), rng.uniform(0.2, 0.5));
+        }
+      }
+      for (const auto& [a, b, duration, r] : moves) {
+        queries.setMove(a, b, duration, r);
+        double t = rng.uniform(0.0, 6.0);
+        for (int step = 0; step < 6; ++step) {
+          const bool hit = moveCollides(index, a, b, t, duration, r);
+          ASSERT_EQ(queries.collides(t), hit) << "trial " << trial << " t " << t;
+          collisions += hit ? 1 : 0;
+          const double latest = step % 3 ? kInfinity : t + rng.uniform(0.0, 5.0);
+          const auto mine = queries.earliestDeparture(t, latest);
+          const auto core = earliestDeparture(index, a, b, duration, r, t, latest);
+          ASSERT_EQ(mine.has_value(), core.has_value()) << "trial " << trial;
+          if (!core) {
+            ++none;
+            break;
+          }
+          EXPECT_EQ(*mine, *core) << "trial " << trial;
+          waits += *core > t ? 1 : 0;
+          // Next: at that departure exactly, or a little later or earlier.
+          t = *core + (step % 2 ? 0.0 : rng.uniform(-0.5, 3.0));
+          t = std::max(t, 0.0);
+        }
+      }
+    }
+  }
+  EXPECT_GT(collisions, 300);
+  EXPECT_GT(waits, 300);
+  EXPECT_GT(none, 10);
+}
+
 TEST(CellWalk, VisitsEveryCellNearTheSegmentOnceAndTellsItsPart) {
   Rng rng(2024);
   int near = 0;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
+#include <unordered_map>
 #include <vector>
 
 #include "wfsim/collision.hpp"
@@ -66,18 +67,31 @@ class MotionIndex {
   void forEachAlong(const Vec2& a, const Vec2& b, double r, double duration, double t0, double t1,
                     F&& f) const {
     ++stamp_;
-    forEachCellAlong(a, b, r, CellBox{0, 0, width_ - 1, height_ - 1},
-                     [&](Cell c, double lo, double hi) {
-                       const double from = t0 + lo * duration, until = t1 + hi * duration;
-                       for (const Filed& p : buckets_[c.y * width_ + c.x]) {
-                         if (p.t1 < from || p.t0 > until || seen_[p.id] == stamp_) continue;
-                         seen_[p.id] = stamp_;
-                         if (detail::callStops(f, entries_[p.id]))
-                           return true;  // the caller has its answer
-                       }
-                       return false;
-                     });
+    forEachFilingAlong(a, b, r, duration, t0, t1, [&](const Filed& p, double, double) {
+      if (seen_[p.id] == stamp_) return false;
+      seen_[p.id] = stamp_;
+      return detail::callStops(f, entries_[p.id]);  // true: the caller has its answer
+    });
   }
+
+  // A piece as filed in the bucket of one cell near a move, with the part [lo, hi] of the move
+  // (fractions of it) within that cell's reach.
+  struct Filing {
+    double t0;
+    double t1;
+    double lo;
+    double hi;
+    int id;
+  };
+  // Appends to `out` every filing that forEachAlong(a, b, r, duration, t0, t1, f) reads and keeps
+  // by its times, a piece once per such cell: a later query of the same move for departures
+  // within [t0, t1] keeps a subset of them (MoveQueries).
+  void filingsAlong(const Vec2& a, const Vec2& b, double r, double duration, double t0, double t1,
+                    std::vector<Filing>& out) const;
+
+  // Bumped whenever pieces leave the index, so that what was computed about a piece id can be
+  // known to be stale (removeAgent reuses the ids).
+  std::uint64_t removals() const { return removals_; }
 
  private:
   int clampX(double x) const;
@@ -88,6 +102,23 @@ class MotionIndex {
     double t1;
     int id;
   };
+
+  // Calls g(const Filed&, lo, hi) for every filing in the cells near the move whose times meet
+  // those the disc can be near the cell at, departing in [t0, t1]; lo, hi as in Filing. A g that
+  // returns true stops the walk.
+  template <class G>
+  void forEachFilingAlong(const Vec2& a, const Vec2& b, double r, double duration, double t0,
+                          double t1, G&& g) const {
+    forEachCellAlong(a, b, r, CellBox{0, 0, width_ - 1, height_ - 1},
+                     [&](Cell c, double lo, double hi) {
+                       const double from = t0 + lo * duration, until = t1 + hi * duration;
+                       for (const Filed& p : buckets_[c.y * width_ + c.x]) {
+                         if (p.t1 < from || p.t0 > until) continue;
+                         if (g(p, lo, hi)) return true;
+                       }
+                       return false;
+                     });
+  }
 
   // The cells whose buckets file a piece (those its swept disc's box touches).
   template <class F>
@@ -114,6 +145,7 @@ class MotionIndex {
   mutable double cachedRadius_ = -1.0;
   mutable std::vector<std::uint32_t> folded_;
   mutable std::vector<std::vector<Interval>> unsafe_;
+  std::uint64_t removals_ = 0;
 };
 
 // The maximal time intervals within [from, inf) in which a disc of radius r resting at p overlaps
@@ -135,5 +167,55 @@ std::optional<double> earliestDeparture(const MotionIndex& index, const Vec2& a,
 // True when the move departing at t0 collides with an indexed trajectory.
 bool moveCollides(const MotionIndex& index, const Vec2& a, const Vec2& b, double t0,
                   double duration, double r);
+
+// moveCollides() and earliestDeparture() asked many times about one move, with the same answers:
+// the pieces near the move are gathered from the buckets once for a window of departures, and
+// each piece's forbidden departures are computed once for each move it is asked about (kept
+// across setMove() calls while no piece leaves the index). The index must not change between
+// setMove() and the last query about that move.
+class MoveQueries {
+ public:
+  explicit MoveQueries(const MotionIndex& index) : index_(index) {}
+
+  // The move from a to b in `duration` of a disc of radius r, for the queries that follow.
+  void setMove(const Vec2& a, const Vec2& b, double duration, double r);
+  // moveCollides(index, a, b, t0, duration, r).
+  bool collides(double t0);
+  // earliestDeparture(index, a, b, duration, r, earliest, latest).
+  std::optional<double> earliestDeparture(double earliest, double latest);
+
+ private:
+  // Gathers the filings for departures in [lo, hi] unless those gathered cover them.
+  void cover(double lo, double hi);
+  Interval forbidden(int id);
+
+  struct MoveKey {
+    double ax, ay, bx, by, duration, r;
+    bool operator==(const MoveKey&) const = default;
+  };
+  struct Cached {
+    std::uint64_t key = 0;  // piece id and move number, + 1; 0 for an empty slot
+    Interval iv;
+  };
+
+  const MotionIndex& index_;
+  Vec2 a_ = Vec2::Zero(), b_ = Vec2::Zero();
+  double duration_ = 0.0, r_ = 0.0;
+  static constexpr std::uint32_t kNoMove = 0xFFFFFFFF;
+  std::uint32_t move_ = kNoMove;  // the move's number in moves_
+  std::vector<MotionIndex::Filing> filings_;
+  double coveredLo_ = 1.0, coveredHi_ = 0.0;  // the departures filings_ is complete for
+  std::vector<std::uint32_t> seen_;           // by piece id: the query that last met it
+  std::uint32_t stamp_ = 0;
+  std::vector<Interval> forbidden_;
+  struct MoveHash {
+    std::size_t operator()(const MoveKey& k) const;
+  };
+  // Forbidden departures by piece and move: an open-addressing table, and the moves numbered.
+  std::unordered_map<MoveKey, std::uint32_t, MoveHash> moves_;
+  std::vector<Cached> cache_;
+  std::size_t cached_ = 0;
+  std::uint64_t removals_ = 0;
+};
 
 }  // namespace wfsim

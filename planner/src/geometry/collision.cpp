@@ -144,14 +144,18 @@ Interval forbiddenDepartures(const Vec2& from, const Vec2& to, double duration, 
   auto inside = [&](double sigma, double t0) {
     return (c + w * sigma - u * t0).squaredNorm() < R * R;
   };
-  // The parallelogram's vertices, (sigma, t0).
+  // The parallelogram's vertices, (sigma, t0). With D = 0 it is the segment from the first to
+  // the second, the other two vertices repeat those, the edges between them are points (no
+  // crossing) and the tangent points below do not exist (det is 0): a resting disc, asked for
+  // at every cell a wait is checked at, needs only the first two vertices and the two edges.
   const std::array<Vec2, 4> corner = {Vec2(0.0, s0), Vec2(0.0, s1), Vec2(D, s1 - D),
                                       Vec2(D, s0 - D)};
-  for (const Vec2& z : corner) {
-    if (inside(z.x(), z.y())) consider(z.y());
+  const bool resting = D == 0.0;
+  for (int k = 0; k < (resting ? 2 : 4); ++k) {
+    if (inside(corner[k].x(), corner[k].y())) consider(corner[k].y());
   }
   // Where the circle boundary crosses each edge.
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < 4; k += resting ? 2 : 1) {
     const Vec2& P = corner[k];
     const Vec2 E = corner[(k + 1) % 4] - P;
     const Vec2 d0 = c + w * P.x() - u * P.y();
@@ -163,6 +167,7 @@ Interval forbiddenDepartures(const Vec2& from, const Vec2& to, double duration, 
       }
     }
   }
+  if (resting) return lo < hi ? Interval{lo, hi} : none;
   // Tangent points of the ellipse with lines of constant t0.
   const double det = w.x() * (-u.y()) - (-u.x()) * w.y();
   if (std::abs(det) > 1e-12) {

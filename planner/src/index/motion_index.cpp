@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace wfsim {
 
@@ -99,6 +100,7 @@ void MotionIndex::removeAgent(int agent) {
     });
     freeIds_.push_back(id);
   }
+  if (!byAgent_[agent].empty()) ++removals_;
   byAgent_[agent].clear();
 }
 
@@ -134,21 +136,21 @@ std::vector<Interval> safeIntervals(const MotionIndex& index, const Vec2& p, dou
   return safe;
 }
 
-std::optional<double> earliestDeparture(const MotionIndex& index, const Vec2& a, const Vec2& b,
-                                        double duration, double r, double earliest, double latest,
-                                        std::vector<Interval>* scratch) {
-  std::vector<Interval> own;
-  std::vector<Interval>& forbidden = scratch ? *scratch : own;
-  // Departures up to `until` depend only on the pieces active before until + duration, so look
-  // at a growing window of time rather than at every later piece filed near the move.
+namespace {
+
+// The earliest departure in [earliest, latest] outside every forbidden interval, found over a
+// growing window of time: departures up to `until` depend only on the pieces active before
+// until + duration, so collect(t, until, forbidden) appends the forbidden departures (those
+// ending after t) of the pieces the index keeps for departures in [t, until].
+template <class Collect>
+std::optional<double> earliestByWindows(double earliest, double latest,
+                                        std::vector<Interval>& forbidden, Collect&& collect) {
   double t = earliest;
   for (double window = 2.0;; window *= 4.0) {
     const double until = std::min(latest, t + window);
     forbidden.clear();
-    index.forEachAlong(a, b, r, duration, t, until, [&](const MotionIndex::Entry& e) {
-      const Interval iv = forbiddenDepartures(a, b, duration, r, e.motion, e.radius);
-      if (!iv.empty() && iv.hi > t) forbidden.push_back(iv);
-    });
+    collect(t, until, forbidden);
+    // The first departure no interval holds does not depend on the order they were found in.
     std::sort(forbidden.begin(), forbidden.end(),
               [](const Interval& x, const Interval& y) { return x.lo < y.lo; });
     for (const Interval& iv : forbidden) {
@@ -161,16 +163,151 @@ std::optional<double> earliestDeparture(const MotionIndex& index, const Vec2& a,
   }
 }
 
+Motion moveOf(const Vec2& a, const Vec2& b, double t0, double duration) {
+  const Vec2 v = duration > 0.0 ? Vec2((b - a) / duration) : Vec2::Zero();
+  return {t0, t0 + duration, a, v};
+}
+
+bool hits(const Motion& mine, double r, const MotionIndex::Entry& e) {
+  return firstOverlap(mine, r, e.motion, e.radius, kPlanningTolerance).has_value();
+}
+
+}  // namespace
+
+std::optional<double> earliestDeparture(const MotionIndex& index, const Vec2& a, const Vec2& b,
+                                        double duration, double r, double earliest, double latest,
+                                        std::vector<Interval>* scratch) {
+  std::vector<Interval> own;
+  return earliestByWindows(
+      earliest, latest, scratch ? *scratch : own,
+      [&](double t, double until, std::vector<Interval>& forbidden) {
+        index.forEachAlong(a, b, r, duration, t, until, [&](const MotionIndex::Entry& e) {
+          const Interval iv = forbiddenDepartures(a, b, duration, r, e.motion, e.radius);
+          if (!iv.empty() && iv.hi > t) forbidden.push_back(iv);
+        });
+      });
+}
+
 bool moveCollides(const MotionIndex& index, const Vec2& a, const Vec2& b, double t0,
                   double duration, double r) {
-  const Vec2 v = duration > 0.0 ? Vec2((b - a) / duration) : Vec2::Zero();
-  const Motion mine{t0, t0 + duration, a, v};
+  const Motion mine = moveOf(a, b, t0, duration);
   bool hit = false;
   index.forEachAlong(a, b, r, duration, t0, t0, [&](const MotionIndex::Entry& e) {
-    hit = firstOverlap(mine, r, e.motion, e.radius, kPlanningTolerance).has_value();
+    hit = hits(mine, r, e);
     return hit;
   });
   return hit;
+}
+
+void MotionIndex::filingsAlong(const Vec2& a, const Vec2& b, double r, double duration, double t0,
+                               double t1, std::vector<Filing>& out) const {
+  forEachFilingAlong(a, b, r, duration, t0, t1, [&](const Filed& p, double lo, double hi) {
+    out.push_back({p.t0, p.t1, lo, hi, p.id});
+    return false;
+  });
+}
+
+std::size_t MoveQueries::MoveHash::operator()(const MoveKey& k) const {
+  std::uint64_t h = 0;
+  for (const double x : {k.ax, k.ay, k.bx, k.by, k.duration, k.r}) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    h = (h ^ bits) * 0x9E3779B97F4A7C15ull;
+    h ^= h >> 29;
+  }
+  return static_cast<std::size_t>(h);
+}
+
+void MoveQueries::setMove(const Vec2& a, const Vec2& b, double duration, double r) {
+  if (index_.removals() != removals_) {
+    // Piece ids were reused: what is cached about them is stale.
+    removals_ = index_.removals();
+    std::fill(cache_.begin(), cache_.end(), Cached{});
+    cached_ = 0;
+  }
+  a_ = a;
+  b_ = b;
+  duration_ = duration;
+  r_ = r;
+  move_ = kNoMove;  // numbered when a forbidden interval is first wanted
+  filings_.clear();
+  coveredLo_ = 1.0;
+  coveredHi_ = 0.0;
+  if (seen_.size() < index_.entries().size()) seen_.resize(index_.entries().size(), 0);
+}
+
+void MoveQueries::cover(double lo, double hi) {
+  if (coveredLo_ <= lo && hi <= coveredHi_) return;
+  // A window of at least the first one earliestDeparture() looks at, so that a check and the
+  // search after it share one walk of the buckets.
+  coveredLo_ = lo;
+  coveredHi_ = std::max(hi, lo + 2.0);
+  filings_.clear();
+  index_.filingsAlong(a_, b_, r_, duration_, coveredLo_, coveredHi_, filings_);
+}
+
+bool MoveQueries::collides(double t0) {
+  cover(t0, t0);
+  const Motion mine = moveOf(a_, b_, t0, duration_);
+  ++stamp_;
+  // The filings forEachAlong() would keep for departures in [t0, t0]: each one's time window is
+  // computed as it does, from the same fractions.
+  for (const MotionIndex::Filing& f : filings_) {
+    if (f.t1 < t0 + f.lo * duration_ || f.t0 > t0 + f.hi * duration_ || seen_[f.id] == stamp_)
+      continue;
+    seen_[f.id] = stamp_;
+    if (hits(mine, r_, index_.entries()[f.id])) return true;
+  }
+  return false;
+}
+
+std::optional<double> MoveQueries::earliestDeparture(double earliest, double latest) {
+  return earliestByWindows(earliest, latest, forbidden_,
+                           [&](double t, double until, std::vector<Interval>& out) {
+                             cover(t, until);
+                             ++stamp_;
+                             for (const MotionIndex::Filing& f : filings_) {
+                               if (f.t1 < t + f.lo * duration_ || f.t0 > until + f.hi * duration_ ||
+                                   seen_[f.id] == stamp_)
+                                 continue;
+                               seen_[f.id] = stamp_;
+                               const Interval iv = forbidden(f.id);
+                               if (!iv.empty() && iv.hi > t) out.push_back(iv);
+                             }
+                           });
+}
+
+Interval MoveQueries::forbidden(int id) {
+  if (2 * (cached_ + 1) > cache_.size()) {
+    // Grow (and rehash) the table at half load.
+    std::vector<Cached> old(std::max<std::size_t>(1024, 2 * cache_.size()));
+    old.swap(cache_);
+    cached_ = 0;
+    for (const Cached& c : old) {
+      if (c.key == 0) continue;
+      std::size_t i = (c.key * 0x9E3779B97F4A7C15ull) >> 32 & (cache_.size() - 1);
+      while (cache_[i].key != 0) i = (i + 1) & (cache_.size() - 1);
+      cache_[i] = c;
+      ++cached_;
+    }
+  }
+  if (move_ == kNoMove) {
+    move_ = moves_
+                .try_emplace(MoveKey{a_.x(), a_.y(), b_.x(), b_.y(), duration_, r_},
+                             static_cast<std::uint32_t>(moves_.size()))
+                .first->second;
+  }
+  const std::uint64_t key =
+      (static_cast<std::uint64_t>(move_) << 32 | static_cast<std::uint32_t>(id)) + 1;
+  std::size_t i = (key * 0x9E3779B97F4A7C15ull) >> 32 & (cache_.size() - 1);
+  while (cache_[i].key != 0) {
+    if (cache_[i].key == key) return cache_[i].iv;
+    i = (i + 1) & (cache_.size() - 1);
+  }
+  const MotionIndex::Entry& e = index_.entries()[id];
+  cache_[i] = {key, forbiddenDepartures(a_, b_, duration_, r_, e.motion, e.radius)};
+  ++cached_;
+  return cache_[i].iv;
 }
 
 }  // namespace wfsim

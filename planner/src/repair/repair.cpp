@@ -125,7 +125,7 @@ class WaitAdjuster {
   // The agent stands at path[0] from time `start` (0 for a one-shot plan) on. One adjuster serves
   // every agent of a plan in turn, so that its buffers are allocated once.
   WaitAdjuster(const MotionIndex& index, double delta, double horizon, double start = 0.0)
-      : index_(index), delta_(delta), horizon_(horizon), start_(start) {}
+      : index_(index), delta_(delta), horizon_(horizon), start_(start), move_(index) {}
 
   // No move can be blocked past the time the fixed agents have all come to rest.
   void setHorizon(double horizon) { horizon_ = horizon; }
@@ -195,13 +195,16 @@ class WaitAdjuster {
       }
       double leave = base;
       long long steps = 0;
-      while (moveCollides(index_, centerOf(path[k]), centerOf(path[k + 1]), leave, duration[k],
-                          agent.radius)) {
+      // A move free at once needs one query; one that is not is asked again (the first free
+      // departure, the check of the departure rounded to the grid), so it is set up for that.
+      bool blocked = moveCollides(index_, centerOf(path[k]), centerOf(path[k + 1]), leave,
+                                  duration[k], agent.radius);
+      if (blocked)
+        move_.setMove(centerOf(path[k]), centerOf(path[k + 1]), duration[k], agent.radius);
+      while (blocked) {
         // Jump to the first free departure, then round up to the delta grid; the result is the
         // same as stepping by delta, without testing every step.
-        const auto freeAt =
-            earliestDeparture(index_, centerOf(path[k]), centerOf(path[k + 1]), duration[k],
-                              agent.radius, leave, horizon_, &scratch_);
+        const auto freeAt = move_.earliestDeparture(leave, horizon_);
         if (!freeAt) {
           failure = "agent '" + agent.name + "': the move " + toString(path[k]) + " -> " +
                     toString(path[k + 1]) + " is blocked forever";
@@ -210,6 +213,7 @@ class WaitAdjuster {
         const long long next = static_cast<long long>(std::ceil((*freeAt - base) / delta_ - 1e-9));
         steps = std::max(steps + 1, next);
         leave = base + steps * delta_;
+        blocked = move_.collides(leave);
       }
       if (steps > 0) {
         ++counts.waitAdjustments;
@@ -329,6 +333,7 @@ class WaitAdjuster {
   std::vector<std::vector<Interval>> safe_;
   std::vector<std::uint8_t> known_;
   std::vector<Interval> scratch_;  // the index queries' buffer
+  MoveQueries move_;               // the queries about the move whose wait is being raised
 };
 
 class RepairPlanner : public Planner {
