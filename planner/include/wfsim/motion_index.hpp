@@ -67,7 +67,7 @@ class MotionIndex {
   void forEachAlong(const Vec2& a, const Vec2& b, double r, double duration, double t0, double t1,
                     F&& f) const {
     ++stamp_;
-    forEachFilingAlong(a, b, r, duration, t0, t1, [&](const Filed& p, double, double) {
+    forEachFilingAlong(a, b, r, duration, t0, t1, [&](const Filing& p) {
       if (seen_[p.id] == stamp_) return false;
       seen_[p.id] = stamp_;
       return detail::callStops(f, entries_[p.id]);  // true: the caller has its answer
@@ -83,11 +83,22 @@ class MotionIndex {
     double hi;
     int id;
   };
-  // Appends to `out` every filing that forEachAlong(a, b, r, duration, t0, t1, f) reads and keeps
-  // by its times, a piece once per such cell: a later query of the same move for departures
-  // within [t0, t1] keeps a subset of them (MoveQueries).
-  void filingsAlong(const Vec2& a, const Vec2& b, double r, double duration, double t0, double t1,
-                    std::vector<Filing>& out) const;
+  // Calls g(const Filing&) for every filing that forEachAlong(a, b, r, duration, t0, t1, f) reads
+  // and keeps by its times, a piece once per such cell (a query of the same move for departures
+  // within [t0, t1] keeps a subset of them: MoveQueries). A g that returns true stops the walk.
+  template <class G>
+  void forEachFilingAlong(const Vec2& a, const Vec2& b, double r, double duration, double t0,
+                          double t1, G&& g) const {
+    forEachCellAlong(a, b, r, CellBox{0, 0, width_ - 1, height_ - 1},
+                     [&](Cell c, double lo, double hi) {
+                       const double from = t0 + lo * duration, until = t1 + hi * duration;
+                       for (const Filed& p : buckets_[c.y * width_ + c.x]) {
+                         if (p.t1 < from || p.t0 > until) continue;
+                         if (g(Filing{p.t0, p.t1, lo, hi, p.id})) return true;
+                       }
+                       return false;
+                     });
+  }
 
   // Bumped whenever pieces leave the index, so that what was computed about a piece id can be
   // known to be stale (removeAgent reuses the ids).
@@ -102,23 +113,6 @@ class MotionIndex {
     double t1;
     int id;
   };
-
-  // Calls g(const Filed&, lo, hi) for every filing in the cells near the move whose times meet
-  // those the disc can be near the cell at, departing in [t0, t1]; lo, hi as in Filing. A g that
-  // returns true stops the walk.
-  template <class G>
-  void forEachFilingAlong(const Vec2& a, const Vec2& b, double r, double duration, double t0,
-                          double t1, G&& g) const {
-    forEachCellAlong(a, b, r, CellBox{0, 0, width_ - 1, height_ - 1},
-                     [&](Cell c, double lo, double hi) {
-                       const double from = t0 + lo * duration, until = t1 + hi * duration;
-                       for (const Filed& p : buckets_[c.y * width_ + c.x]) {
-                         if (p.t1 < from || p.t0 > until) continue;
-                         if (g(p, lo, hi)) return true;
-                       }
-                       return false;
-                     });
-  }
 
   // The cells whose buckets file a piece (those its swept disc's box touches).
   template <class F>
@@ -185,8 +179,13 @@ class MoveQueries {
   std::optional<double> earliestDeparture(double earliest, double latest);
 
  private:
-  // Gathers the filings for departures in [lo, hi] unless those gathered cover them.
-  void cover(double lo, double hi);
+  // Gathers the filings for departures in [lo, hi] (and some more), calling test(filing) for
+  // each until it returns true; returns whether it did.
+  template <class Test>
+  bool gather(double lo, double hi, Test&& test);
+  // The filings kept for departures in [t0, t1], each piece once: calls f(id) until it says stop.
+  template <class F>
+  bool forEachKept(double t0, double t1, F&& f);
   Interval forbidden(int id);
 
   struct MoveKey {

@@ -199,14 +199,6 @@ bool moveCollides(const MotionIndex& index, const Vec2& a, const Vec2& b, double
   return hit;
 }
 
-void MotionIndex::filingsAlong(const Vec2& a, const Vec2& b, double r, double duration, double t0,
-                               double t1, std::vector<Filing>& out) const {
-  forEachFilingAlong(a, b, r, duration, t0, t1, [&](const Filed& p, double lo, double hi) {
-    out.push_back({p.t0, p.t1, lo, hi, p.id});
-    return false;
-  });
-}
-
 std::size_t MoveQueries::MoveHash::operator()(const MoveKey& k) const {
   std::uint64_t h = 0;
   for (const double x : {k.ax, k.ay, k.bx, k.by, k.duration, k.r}) {
@@ -236,44 +228,55 @@ void MoveQueries::setMove(const Vec2& a, const Vec2& b, double duration, double 
   if (seen_.size() < index_.entries().size()) seen_.resize(index_.entries().size(), 0);
 }
 
-void MoveQueries::cover(double lo, double hi) {
-  if (coveredLo_ <= lo && hi <= coveredHi_) return;
+template <class Test>
+bool MoveQueries::gather(double lo, double hi, Test&& test) {
   // A window of at least the first one earliestDeparture() looks at, so that a check and the
-  // search after it share one walk of the buckets.
+  // search after it share one walk of the buckets. The filings are tested as they are found
+  // (then none is left for the caller to test), the walk goes on to gather them all.
   coveredLo_ = lo;
   coveredHi_ = std::max(hi, lo + 2.0);
   filings_.clear();
-  index_.filingsAlong(a_, b_, r_, duration_, coveredLo_, coveredHi_, filings_);
+  bool done = false;
+  index_.forEachFilingAlong(a_, b_, r_, duration_, coveredLo_, coveredHi_,
+                            [&](const MotionIndex::Filing& g) {
+                              filings_.push_back(g);
+                              if (!done) done = test(g);
+                              return false;
+                            });
+  return done;
+}
+
+template <class F>
+bool MoveQueries::forEachKept(double t0, double t1, F&& f) {
+  ++stamp_;
+  // The filings forEachAlong() would keep: each one's time window is computed as it does, from
+  // the same fractions.
+  auto kept = [&](const MotionIndex::Filing& g) {
+    if (g.t1 < t0 + g.lo * duration_ || g.t0 > t1 + g.hi * duration_ || seen_[g.id] == stamp_)
+      return false;
+    seen_[g.id] = stamp_;
+    return f(g.id);
+  };
+  if (!(coveredLo_ <= t0 && t1 <= coveredHi_)) return gather(t0, t1, kept);
+  for (const MotionIndex::Filing& g : filings_) {
+    if (kept(g)) return true;
+  }
+  return false;
 }
 
 bool MoveQueries::collides(double t0) {
-  cover(t0, t0);
   const Motion mine = moveOf(a_, b_, t0, duration_);
-  ++stamp_;
-  // The filings forEachAlong() would keep for departures in [t0, t0]: each one's time window is
-  // computed as it does, from the same fractions.
-  for (const MotionIndex::Filing& f : filings_) {
-    if (f.t1 < t0 + f.lo * duration_ || f.t0 > t0 + f.hi * duration_ || seen_[f.id] == stamp_)
-      continue;
-    seen_[f.id] = stamp_;
-    if (hits(mine, r_, index_.entries()[f.id])) return true;
-  }
-  return false;
+  return forEachKept(t0, t0, [&](int id) { return hits(mine, r_, index_.entries()[id]); });
 }
 
 std::optional<double> MoveQueries::earliestDeparture(double earliest, double latest) {
   return earliestByWindows(earliest, latest, forbidden_,
                            [&](double t, double until, std::vector<Interval>& out) {
-                             cover(t, until);
-                             ++stamp_;
-                             for (const MotionIndex::Filing& f : filings_) {
-                               if (f.t1 < t + f.lo * duration_ || f.t0 > until + f.hi * duration_ ||
-                                   seen_[f.id] == stamp_)
-                                 continue;
-                               seen_[f.id] = stamp_;
-                               const Interval iv = forbidden(f.id);
+                             forEachKept(t, until, [&](int id) {
+                               const Interval iv = forbidden(id);
                                if (!iv.empty() && iv.hi > t) out.push_back(iv);
-                             }
+                               return false;
+                             });
                            });
 }
 

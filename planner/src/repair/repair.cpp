@@ -195,12 +195,10 @@ class WaitAdjuster {
       }
       double leave = base;
       long long steps = 0;
-      // A move free at once needs one query; one that is not is asked again (the first free
-      // departure, the check of the departure rounded to the grid), so it is set up for that.
-      bool blocked = moveCollides(index_, centerOf(path[k]), centerOf(path[k + 1]), leave,
-                                  duration[k], agent.radius);
-      if (blocked)
-        move_.setMove(centerOf(path[k]), centerOf(path[k + 1]), duration[k], agent.radius);
+      // A move that is not free at once is asked again (the first free departure, the check of
+      // the departure rounded to the grid): one walk of the buckets serves all three.
+      move_.setMove(centerOf(path[k]), centerOf(path[k + 1]), duration[k], agent.radius);
+      bool blocked = move_.collides(leave);
       while (blocked) {
         // Jump to the first free departure, then round up to the delta grid; the result is the
         // same as stepping by delta, without testing every step.
