@@ -276,5 +276,75 @@ TEST(Plot, BadInputGivesOneLineAndExitTwo) {
   }
 }
 
+// tools/authors-code without the authors' binary (which CI does not have): a stand-in program
+// keeps the input it is given and answers with a hand-made log in the authors' format. The input
+// holds the map row by row (x = column) and the agents in order; the log's sections (a wait is a
+// section that stays in place, its length the duration) become the plan's waypoints, which
+// wfsim validate accepts.
+TEST(AuthorsCode, WritesTheirInputAndReadsTheirLog) {
+  if (!havePython()) GTEST_SKIP() << "no /usr/bin/python3";
+  testing::TempDir dir;
+  testing::writeText(dir / "s.yaml",
+                     "map:\n  dimensions: [4, 3]\n  obstacles:\n    - [1, 1]\nagents:\n"
+                     "  - {name: a, start: [0, 0], goal: [3, 0]}\n"
+                     "  - {name: b, start: [0, 2], goal: [3, 2]}\n");
+  auto section = [](int k, int sx, int sy, int fx, int fy, const char* len) {
+    return "<section number=\"" + std::to_string(k) + "\" start.x=\"" + std::to_string(sx) +
+           "\" start.y=\"" + std::to_string(sy) + "\" finish.x=\"" + std::to_string(fx) +
+           "\" finish.y=\"" + std::to_string(fy) + "\" length=\"" + len + "\"/>";
+  };
+  const std::string log =
+      "<root><log><agent number=\"0\"><path pathfound=\"true\"><hplevel>" +
+      section(0, 0, 0, 0, 0, "0") + section(1, 0, 0, 0, 0, "1.5") + section(2, 0, 0, 3, 0, "3") +
+      "</hplevel></path></agent><agent number=\"1\"><path pathfound=\"true\"><hplevel>" +
+      section(0, 0, 2, 0, 2, "0") + section(1, 0, 2, 3, 2, "3") +
+      "</hplevel></path></agent></log></root>\n";
+  testing::writeText(dir / "log.xml", log);
+  const std::string fake = (dir / "fake").string();
+  testing::writeText(fake, "#!/bin/sh\ncp \"$1\" '" + (dir / "input.xml").string() + "'\ncp '" +
+                               (dir / "log.xml").string() +
+                               "' \"${1%.xml}_log.xml\"\n"
+                               "echo 'Task solved: 1 '; echo 'Planning Time: 0.00125 '\n"
+                               "echo 'LOG SAVED'\nexit 1\n");
+  ASSERT_EQ(testing::runCommand("chmod +x '" + fake + "'").exitCode, 0);
+  const std::string script =
+      "/usr/bin/python3 '" + (testing::sourceDir() / "tools" / "authors-code").string() + "' ";
+  const std::string plan = (dir / "p.yaml").string();
+  const auto r = testing::runCommand(script + "run '" + fake + "' '" + (dir / "s.yaml").string() +
+                                     "' --algo aa-repair -o '" + plan + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("planning time 0.001250 s"), std::string::npos) << r.out;
+  const std::string input = testing::readText(dir / "input.xml");
+  EXPECT_NE(input.find("<width>4</width>"), std::string::npos) << input;
+  EXPECT_NE(input.find("<height>3</height>"), std::string::npos) << input;
+  EXPECT_NE(input.find("<row>0 0 0 0</row>\n      <row>0 1 0 0</row>"), std::string::npos);
+  EXPECT_NE(input.find("<startx>0</startx>\n    <starty>2</starty>\n    <finishx>3</finishx>"),
+            std::string::npos)
+      << input;
+  EXPECT_NE(input.find("<allowanyangle>true</allowanyangle>"), std::string::npos) << input;
+  EXPECT_NE(input.find("<prioritization>fifo</prioritization>"), std::string::npos) << input;
+  EXPECT_EQ(testing::readText(plan),
+            "schedule:\n  a:\n  - {t: 0.0, x: 0.0, y: 0.0}\n  - {t: 1.5, x: 0.0, y: 0.0}\n"
+            "  - {t: 4.5, x: 3.0, y: 0.0}\n  b:\n  - {t: 0.0, x: 0.0, y: 2.0}\n"
+            "  - {t: 3.0, x: 3.0, y: 2.0}\n");
+  const auto v = testing::runWfsim("validate '" + (dir / "s.yaml").string() + "' '" + plan + "'");
+  EXPECT_EQ(v.exitCode, 0) << v.out;
+  // A program that answers without a log is a failed run (1); a scenario without agents is bad
+  // input (2); neither leaves a plan behind.
+  testing::writeText(fake, "#!/bin/sh\nexit 1\n");
+  std::filesystem::remove(plan);
+  EXPECT_EQ(testing::runCommand(script + "run '" + fake + "' '" + (dir / "s.yaml").string() +
+                                "' --algo c-repair -o '" + plan + "'")
+                .exitCode,
+            1);
+  testing::writeText(dir / "empty.yaml", "map:\n  dimensions: [4, 3]\n  obstacles: []\n");
+  const auto e =
+      testing::runCommand(script + "run '" + fake + "' '" + (dir / "empty.yaml").string() +
+                          "' --algo c-repair -o '" + plan + "'");
+  EXPECT_EQ(e.exitCode, 2) << e.out;
+  EXPECT_EQ(std::count(e.out.begin(), e.out.end(), '\n'), 1) << e.out;
+  EXPECT_FALSE(std::filesystem::exists(plan));
+}
+
 }  // namespace
 }  // namespace wfsim
