@@ -1,6 +1,7 @@
 #include "discrete/unit_time.hpp"
 
 #include <sstream>
+#include <utility>
 
 namespace wfsim::discrete {
 
@@ -43,6 +44,12 @@ Plan unitTimePlan(const Scenario& scenario, const std::vector<const std::vector<
     plan.schedule.push_back(std::move(ap));
   }
   return plan;
+}
+
+PlannerResult unitTimeResult(const Scenario& scenario, PlannerStatus status,
+                             const std::vector<const std::vector<int>*>& paths) {
+  if (!status.solved()) return failure(status.kind, std::move(status.message));
+  return {std::move(status), unitTimePlan(scenario, paths)};
 }
 
 }  // namespace wfsim::discrete

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "wfsim/plan.hpp"
+#include "wfsim/planner.hpp"
 #include "wfsim/scenario.hpp"
 #include "wfsim/trajectory.hpp"
 
@@ -30,5 +31,10 @@ inline double stepOf(const Scenario& scenario) {
 
 // The plan of a discrete solution: agent a follows the cells *paths[a], one step each.
 Plan unitTimePlan(const Scenario& scenario, const std::vector<const std::vector<int>*>& paths);
+
+// What a discrete planner's solve() returns for a search that ended in `status`: the plan of
+// `paths` when solved, an empty plan otherwise.
+PlannerResult unitTimeResult(const Scenario& scenario, PlannerStatus status,
+                             const std::vector<const std::vector<int>*>& paths);
 
 }  // namespace wfsim::discrete

@@ -42,9 +42,7 @@ struct TreeKey {
 };
 
 struct Outcome {
-  enum Status { kSolved, kNoSolution, kTimeLimit, kMemoryLimit };
-  Status status = kNoSolution;
-  std::string message;
+  PlannerStatus status;  // failed until the search ends otherwise
   std::vector<const Path*> paths;
   int lowerBound = 0;
   long long highExpansions = 0;
@@ -81,8 +79,7 @@ class HighLevel {
       if (memory_ > memoryLimit_) return memoryLimit(out);
       const auto key = lists.pop(live);
       if (!key) {
-        out.status = Outcome::kNoSolution;
-        out.message = "the constraint tree ran out of nodes";
+        out.status = {StatusKind::kFailed, "the constraint tree ran out of nodes"};
         return finish(out);
       }
       const int id = key->id;
@@ -94,7 +91,7 @@ class HighLevel {
       for (std::size_t a = 0; a < view.size(); ++a) view[a] = &pool_[curPath_[a]];
       const ecbs::GridConflict conflict = ecbs::firstConflict(view, table_, graph_);
       if (!conflict.found) {
-        out.status = Outcome::kSolved;
+        out.status = {StatusKind::kSolved, ""};
         out.paths = view;
         out.lowerBound = bestLowerBound;
         return finish(out);
@@ -197,8 +194,8 @@ class HighLevel {
         return false;
       }
       if (r.status != ecbs::LowLevelResult::kFound) {
-        out.status = Outcome::kNoSolution;
-        out.message = "agent '" + scenario_.agents[a].name + "' cannot reach its goal";
+        out.status = {StatusKind::kFailed,
+                      "agent '" + scenario_.agents[a].name + "' cannot reach its goal"};
         return false;
       }
       root.conflicts += table_.conflicts(r.path);
@@ -243,18 +240,16 @@ class HighLevel {
   }
 
   Outcome& memoryLimit(Outcome& out) {
-    out.status = Outcome::kMemoryLimit;
     std::ostringstream msg;
     msg << "memory limit of " << memoryLimit_ / (1 << 20) << " MiB reached (about "
         << static_cast<long long>(memory_ / (1 << 20)) << " MiB held after " << out.highExpansions
         << " high-level expansions)";
-    out.message = msg.str();
+    out.status = {StatusKind::kMemoryLimit, msg.str()};
     return finish(out);
   }
 
   Outcome& timeLimit(Outcome& out) {
-    out.status = Outcome::kTimeLimit;
-    out.message = deadline_.reachedMessage();
+    out.status = {StatusKind::kTimeLimit, deadline_.reachedMessage()};
     return finish(out);
   }
 
@@ -314,18 +309,11 @@ class EcbsPlanner : public Planner {
       plan.stats.set("low_level_expansions", out.lowExpansions);
       plan.stats.set("root_conflicts", out.rootConflicts);
     };
-    if (out.status != Outcome::kSolved) {
-      const StatusKind kind = out.status == Outcome::kTimeLimit     ? StatusKind::kTimeLimit
-                              : out.status == Outcome::kMemoryLimit ? StatusKind::kMemoryLimit
-                                                                    : StatusKind::kFailed;
-      PlannerResult r = failure(kind, out.message);
-      setCounts(r.plan);
-      return r;
-    }
-    Plan plan = discrete::unitTimePlan(scenario, out.paths);
-    plan.stats.set("lower_bound", out.lowerBound * discrete::stepOf(scenario));
-    setCounts(plan);
-    return {{StatusKind::kSolved, ""}, std::move(plan)};
+    PlannerResult r = discrete::unitTimeResult(scenario, out.status, out.paths);
+    if (r.status.solved())
+      r.plan.stats.set("lower_bound", out.lowerBound * discrete::stepOf(scenario));
+    setCounts(r.plan);
+    return r;
   }
 };
 

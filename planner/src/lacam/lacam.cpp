@@ -95,8 +95,7 @@ struct ConfigEqual {
 };
 
 struct Outcome {
-  enum Status { kSolved, kNoSolution, kTimeLimit } status = kNoSolution;
-  std::string message;
+  PlannerStatus status;  // failed until the search ends otherwise
   std::vector<std::vector<int>> paths;
   long long highNodes = 0;
   long long lowNodes = 0;
@@ -131,7 +130,8 @@ class Search {
     for (int i = 0; i < n_; ++i) {
       if (deadline_.passed()) return timeLimit(out);
       if (dist_->get(i, starts_[i]) < 0) {
-        out.message = "agent '" + scenario_.agents[i].name + "' cannot reach its goal";
+        out.status = {StatusKind::kFailed,
+                      "agent '" + scenario_.agents[i].name + "' cannot reach its goal"};
         return out;
       }
     }
@@ -171,7 +171,8 @@ class Search {
         open.push_back(create(next, h));
       }
     }
-    out.message = "no configuration sequence reaches the goals (the search space is exhausted)";
+    out.status = {StatusKind::kFailed,
+                  "no configuration sequence reaches the goals (the search space is exhausted)"};
     return finish(out);
   }
 
@@ -294,13 +295,12 @@ class Search {
       while (last > 0 && (*sequence[last - 1])[i] == goals_[i]) --last;
       for (std::size_t t = 0; t <= last; ++t) out.paths[i].push_back((*sequence[t])[i]);
     }
-    out.status = Outcome::kSolved;
+    out.status = {StatusKind::kSolved, ""};
     return finish(out);
   }
 
   Outcome& timeLimit(Outcome& out) {
-    out.status = Outcome::kTimeLimit;
-    out.message = deadline_.reachedMessage();
+    out.status = {StatusKind::kTimeLimit, deadline_.reachedMessage()};
     return finish(out);
   }
 
@@ -347,18 +347,11 @@ class LacamPlanner : public Planner {
       plan.stats.set("iterations", out.iterations);
       plan.stats.set("scatter_time", out.scatterTime);
     };
-    if (out.status != Outcome::kSolved) {
-      PlannerResult r =
-          failure(out.status == Outcome::kTimeLimit ? StatusKind::kTimeLimit : StatusKind::kFailed,
-                  out.message);
-      setCounts(r.plan);
-      return r;
-    }
     std::vector<const std::vector<int>*> paths;
     for (const std::vector<int>& p : out.paths) paths.push_back(&p);
-    Plan plan = discrete::unitTimePlan(scenario, paths);
-    setCounts(plan);
-    return {{StatusKind::kSolved, ""}, std::move(plan)};
+    PlannerResult r = discrete::unitTimeResult(scenario, out.status, paths);
+    setCounts(r.plan);
+    return r;
   }
 };
 
