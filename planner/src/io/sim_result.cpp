@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "io/yaml_util.hpp"
@@ -22,18 +23,191 @@ namespace {
 
 using yamlutil::formatNumber;
 
+// ---- Writing: one function per section of the file, in the file's order.
+
+// One entry of the mapping being written.
+template <class T>
+void put(YAML::Emitter& out, const char* key, const T& value) {
+  out << YAML::Key << key << YAML::Value << value;
+}
+
+// A figure, in the shortest form that reads back exactly.
+void putReal(YAML::Emitter& out, const char* key, double value) {
+  put(out, key, formatNumber(value));
+}
+
 void emitPoint(YAML::Emitter& out, double x, double y) {
   out << YAML::Flow << YAML::BeginSeq << formatNumber(x) << formatNumber(y) << YAML::EndSeq;
 }
 
+void emitCell(YAML::Emitter& out, Cell cell) {
+  out << YAML::Flow << YAML::BeginSeq << cell.x << cell.y << YAML::EndSeq;
+}
+
+std::string nameOf(const Scenario& scenario, int agent) {
+  return scenario.agents.at(agent).name;
+}
+
+// A list of mappings under `key`, each written by each(item).
+template <class T, class F>
+void putRecords(YAML::Emitter& out, const char* key, const std::vector<T>& items, bool flow,
+                F each) {
+  out << YAML::Key << key << YAML::Value << YAML::BeginSeq;
+  for (const T& item : items) {
+    if (flow) out << YAML::Flow;
+    out << YAML::BeginMap;
+    each(item);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
+// A mapping under `key` from each agent's name to what each(item) writes, in flow style.
+template <class T, class F>
+void putByAgent(YAML::Emitter& out, const char* key, const std::vector<T>& items,
+                const Scenario& scenario, F each) {
+  out << YAML::Key << key << YAML::Value << YAML::BeginMap;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    out << YAML::Key << nameOf(scenario, static_cast<int>(i)) << YAML::Value << YAML::Flow;
+    each(items[i]);
+  }
+  out << YAML::EndMap;
+}
+
+// Who a contact or a disagreement was between: robot `a` and robot `b`, or the wall cell.
+void putParties(YAML::Emitter& out, const Scenario& scenario, int a, int b, Cell wallCell) {
+  put(out, "a", nameOf(scenario, a));
+  if (b >= 0) {
+    put(out, "b", nameOf(scenario, b));
+  } else {
+    out << YAML::Key << "cell" << YAML::Value;
+    emitCell(out, wallCell);
+  }
+}
+
+// mode ... graph_build_time: the run's settings and summary figures.
+void writeFigures(YAML::Emitter& out, const SimResult& r) {
+  put(out, "mode", modeName(r.mode));
+  putReal(out, "hz", r.hz);
+  putReal(out, "tolerance", r.tolerance);
+  put(out, "robot_contacts", r.robotContacts);
+  put(out, "wall_contacts", r.wallContacts);
+  putReal(out, "max_tracking_error", r.maxTrackingError);
+  putReal(out, "simulated_time", r.simulatedTime);
+  putReal(out, "wall_time", r.wallTime);
+  putReal(out, "cpu_time", r.cpuTime);
+  put(out, "steps", r.steps);
+  putReal(out, "real_time_factor", r.realTimeFactor);
+  put(out, "disagreements", r.disagreements);
+  put(out, "execution", executionName(r.execution));
+  if (r.maxAccel > 0.0) putReal(out, "max_accel", r.maxAccel);
+  if (r.maxSpeed > 0.0) putReal(out, "max_speed", r.maxSpeed);
+  put(out, "all_reached", r.allReached);
+  putReal(out, "planned_flowtime", r.plannedFlowtime);
+  putReal(out, "executed_flowtime", r.executedFlowtime);
+  putReal(out, "planned_makespan", r.plannedMakespan);
+  putReal(out, "executed_makespan", r.executedMakespan);
+  putReal(out, "held_time", r.heldTime);
+  put(out, "dependencies", r.dependencies);
+  putReal(out, "graph_build_time", r.graphBuildTime);
+}
+
+// stalls, delays, slowdown: the faults the run applied, each only when given.
+void writeFaults(YAML::Emitter& out, const SimResult& r, const Scenario& scenario) {
+  if (r.stalls) {
+    out << YAML::Key << "stalls" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    putReal(out, "probability", r.stalls->probability);
+    putReal(out, "min_duration", r.stalls->minDuration);
+    putReal(out, "max_duration", r.stalls->maxDuration);
+    put(out, "seed", r.stalls->seed);
+    out << YAML::EndMap;
+  }
+  if (!r.delays.empty()) {
+    putRecords(out, "delays", r.delays, true, [&](const Delay& d) {
+      put(out, "agent", nameOf(scenario, d.agent));
+      putReal(out, "at", d.at);
+      putReal(out, "duration", d.duration);
+    });
+  }
+  if (r.slowdown) {
+    out << YAML::Key << "slowdown" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    putReal(out, "probability", r.slowdown->probability);
+    putReal(out, "factor", r.slowdown->factor);
+    put(out, "seed", r.slowdown->seed);
+    out << YAML::EndMap;
+  }
+}
+
+void writeContacts(YAML::Emitter& out, const SimResult& r, const Scenario& scenario) {
+  putRecords(out, "contacts", r.contacts, false, [&](const ContactRecord& c) {
+    put(out, "type", c.b >= 0 ? "robot" : "wall");
+    putParties(out, scenario, c.a, c.b, c.wallCell);
+    putReal(out, "start", c.start);
+    putReal(out, "end", c.end);
+    out << YAML::Key << "position" << YAML::Value;
+    emitPoint(out, c.position.x(), c.position.y());
+    putReal(out, "max_depth", c.maxDepth);
+  });
+}
+
+void writeAgentOutcomes(YAML::Emitter& out, const SimResult& r, const Scenario& scenario) {
+  if (r.agents.empty()) return;
+  putByAgent(out, "agents", r.agents, scenario, [&](const AgentOutcome& a) {
+    out << YAML::BeginMap;
+    putReal(out, "planned_arrival", a.plannedArrival);
+    putReal(out, "arrival", a.arrival);
+    putReal(out, "held", a.held);
+    put(out, "reached", a.reached);
+    out << YAML::EndMap;
+  });
+}
+
+void writeHolds(YAML::Emitter& out, const SimResult& r, const Scenario& scenario) {
+  if (r.execution != Execution::kOrdered) return;
+  putRecords(out, "holds", r.holds, true, [&](const HoldRecord& h) {
+    put(out, "agent", nameOf(scenario, h.agent));
+    put(out, "waits_for", nameOf(scenario, h.waitsFor));
+    putReal(out, "start", h.start);
+    putReal(out, "end", h.end);
+  });
+}
+
+// The motion as executed, [t, x, y] per waypoint, so that render draws what happened.
+void writeExecuted(YAML::Emitter& out, const SimResult& r, const Scenario& scenario) {
+  if (r.executed.empty()) return;
+  putByAgent(out, "executed", r.executed, scenario, [&](const Trajectory& tr) {
+    out << YAML::BeginSeq;
+    for (const Waypoint& w : tr.points) {
+      out << YAML::Flow << YAML::BeginSeq << formatNumber(w.t) << formatNumber(w.p.x())
+          << formatNumber(w.p.y()) << YAML::EndSeq;
+    }
+    out << YAML::EndSeq;
+  });
+}
+
+void writeDisagreements(YAML::Emitter& out, const SimResult& r, const Scenario& scenario) {
+  putRecords(out, "disagreement_list", r.disagreementList, false, [&](const Disagreement& d) {
+    putReal(out, "t", d.t);
+    putParties(out, scenario, d.a, d.b, d.wallCell);
+    put(out, "seen_by", d.sweptSaw ? "swept" : "box2d");
+    putReal(out, "swept_depth", d.sweptDepth);
+    putReal(out, "sampled_depth", d.sampledDepth);
+  });
+}
+
+// ---- Reading: one function per section, in the reader's order (which decides the problem
+// reported first when a file has several).
+
 // Fields of one mapping of a result file, through the project's typed YAML access.
 class Reader {
  public:
-  Reader(const std::string& file, const Scenario& scenario) : file_(file) {
+  Reader(const std::string& file, const Scenario& scenario) : file_(file), scenario_(scenario) {
     for (std::size_t i = 0; i < scenario.agents.size(); ++i)
       agents_.emplace(scenario.agents[i].name, static_cast<int>(i));
   }
 
+  const std::string& file() const { return file_; }
+  const Scenario& scenario() const { return scenario_; }
   std::string where(const YAML::Node& node) const { return yamlutil::where(file_, node); }
   YAML::Node require(const YAML::Node& map, const char* key) const {
     return yamlutil::require(file_, map, key, "the result");
@@ -62,152 +236,47 @@ class Reader {
     return it->second;
   }
 
+  // The items of the list under `key`, each read by read(reader, node); none when the key is
+  // absent and not `required`.
+  template <class T, class F>
+  std::vector<T> records(const YAML::Node& root, const char* key, bool required, F read) const {
+    std::vector<T> items;
+    const YAML::Node list = required ? require(root, key) : root[key];
+    if (!list) return items;
+    if (!list.IsSequence())
+      throw InputError(where(list), "'" + std::string(key) + "' must be a list");
+    for (const YAML::Node& n : list) items.push_back(read(*this, n));
+    return items;
+  }
+
+  // The mapping under `key` from agent names (undefined when absent).
+  YAML::Node byAgent(const YAML::Node& root, const char* key) const {
+    const YAML::Node map = root[key];
+    if (map && !map.IsMap())
+      throw InputError(where(map), "'" + std::string(key) + "' must be a mapping");
+    return map;
+  }
+
+  // Who a contact or a disagreement was between: robot a and robot b (b when `robot`), or the
+  // wall cell.
+  void parties(const YAML::Node& n, bool robot, int& a, int& b, Cell& wallCell) const {
+    a = agent(n, "a");
+    if (robot) {
+      b = agent(n, "b");
+    } else {
+      const auto [x, y] = pair(n, "cell");
+      wallCell = {static_cast<int>(x), static_cast<int>(y)};
+    }
+  }
+
  private:
   std::string file_;
+  const Scenario& scenario_;
   std::map<std::string, int> agents_;
 };
 
-}  // namespace
-
-void writeSimResultFile(const std::filesystem::path& path, const SimResult& r,
-                        const Scenario& scenario) {
-  auto name = [&](int i) { return scenario.agents.at(i).name; };
-  YAML::Emitter out;
-  out << YAML::BeginMap;
-  out << YAML::Key << "mode" << YAML::Value << modeName(r.mode);
-  out << YAML::Key << "hz" << YAML::Value << formatNumber(r.hz);
-  out << YAML::Key << "tolerance" << YAML::Value << formatNumber(r.tolerance);
-  out << YAML::Key << "robot_contacts" << YAML::Value << r.robotContacts;
-  out << YAML::Key << "wall_contacts" << YAML::Value << r.wallContacts;
-  out << YAML::Key << "max_tracking_error" << YAML::Value << formatNumber(r.maxTrackingError);
-  out << YAML::Key << "simulated_time" << YAML::Value << formatNumber(r.simulatedTime);
-  out << YAML::Key << "wall_time" << YAML::Value << formatNumber(r.wallTime);
-  out << YAML::Key << "cpu_time" << YAML::Value << formatNumber(r.cpuTime);
-  out << YAML::Key << "steps" << YAML::Value << r.steps;
-  out << YAML::Key << "real_time_factor" << YAML::Value << formatNumber(r.realTimeFactor);
-  out << YAML::Key << "disagreements" << YAML::Value << r.disagreements;
-  out << YAML::Key << "execution" << YAML::Value << executionName(r.execution);
-  if (r.maxAccel > 0.0) out << YAML::Key << "max_accel" << YAML::Value << formatNumber(r.maxAccel);
-  if (r.maxSpeed > 0.0) out << YAML::Key << "max_speed" << YAML::Value << formatNumber(r.maxSpeed);
-  out << YAML::Key << "all_reached" << YAML::Value << r.allReached;
-  out << YAML::Key << "planned_flowtime" << YAML::Value << formatNumber(r.plannedFlowtime);
-  out << YAML::Key << "executed_flowtime" << YAML::Value << formatNumber(r.executedFlowtime);
-  out << YAML::Key << "planned_makespan" << YAML::Value << formatNumber(r.plannedMakespan);
-  out << YAML::Key << "executed_makespan" << YAML::Value << formatNumber(r.executedMakespan);
-  out << YAML::Key << "held_time" << YAML::Value << formatNumber(r.heldTime);
-  out << YAML::Key << "dependencies" << YAML::Value << r.dependencies;
-  out << YAML::Key << "graph_build_time" << YAML::Value << formatNumber(r.graphBuildTime);
-  if (r.stalls) {
-    out << YAML::Key << "stalls" << YAML::Value << YAML::Flow << YAML::BeginMap;
-    out << YAML::Key << "probability" << YAML::Value << formatNumber(r.stalls->probability);
-    out << YAML::Key << "min_duration" << YAML::Value << formatNumber(r.stalls->minDuration);
-    out << YAML::Key << "max_duration" << YAML::Value << formatNumber(r.stalls->maxDuration);
-    out << YAML::Key << "seed" << YAML::Value << r.stalls->seed;
-    out << YAML::EndMap;
-  }
-  if (!r.delays.empty()) {
-    out << YAML::Key << "delays" << YAML::Value << YAML::BeginSeq;
-    for (const Delay& d : r.delays) {
-      out << YAML::Flow << YAML::BeginMap;
-      out << YAML::Key << "agent" << YAML::Value << name(d.agent);
-      out << YAML::Key << "at" << YAML::Value << formatNumber(d.at);
-      out << YAML::Key << "duration" << YAML::Value << formatNumber(d.duration);
-      out << YAML::EndMap;
-    }
-    out << YAML::EndSeq;
-  }
-  if (r.slowdown) {
-    out << YAML::Key << "slowdown" << YAML::Value << YAML::Flow << YAML::BeginMap;
-    out << YAML::Key << "probability" << YAML::Value << formatNumber(r.slowdown->probability);
-    out << YAML::Key << "factor" << YAML::Value << formatNumber(r.slowdown->factor);
-    out << YAML::Key << "seed" << YAML::Value << r.slowdown->seed;
-    out << YAML::EndMap;
-  }
-  out << YAML::Key << "contacts" << YAML::Value << YAML::BeginSeq;
-  for (const ContactRecord& c : r.contacts) {
-    out << YAML::BeginMap;
-    out << YAML::Key << "type" << YAML::Value << (c.b >= 0 ? "robot" : "wall");
-    out << YAML::Key << "a" << YAML::Value << name(c.a);
-    if (c.b >= 0) {
-      out << YAML::Key << "b" << YAML::Value << name(c.b);
-    } else {
-      out << YAML::Key << "cell" << YAML::Value << YAML::Flow << YAML::BeginSeq << c.wallCell.x
-          << c.wallCell.y << YAML::EndSeq;
-    }
-    out << YAML::Key << "start" << YAML::Value << formatNumber(c.start);
-    out << YAML::Key << "end" << YAML::Value << formatNumber(c.end);
-    out << YAML::Key << "position" << YAML::Value;
-    emitPoint(out, c.position.x(), c.position.y());
-    out << YAML::Key << "max_depth" << YAML::Value << formatNumber(c.maxDepth);
-    out << YAML::EndMap;
-  }
-  out << YAML::EndSeq;
-  if (!r.agents.empty()) {
-    out << YAML::Key << "agents" << YAML::Value << YAML::BeginMap;
-    for (std::size_t i = 0; i < r.agents.size(); ++i) {
-      const AgentOutcome& a = r.agents[i];
-      out << YAML::Key << name(static_cast<int>(i)) << YAML::Value << YAML::Flow << YAML::BeginMap;
-      out << YAML::Key << "planned_arrival" << YAML::Value << formatNumber(a.plannedArrival);
-      out << YAML::Key << "arrival" << YAML::Value << formatNumber(a.arrival);
-      out << YAML::Key << "held" << YAML::Value << formatNumber(a.held);
-      out << YAML::Key << "reached" << YAML::Value << a.reached;
-      out << YAML::EndMap;
-    }
-    out << YAML::EndMap;
-  }
-  if (r.execution == Execution::kOrdered) {
-    out << YAML::Key << "holds" << YAML::Value << YAML::BeginSeq;
-    for (const HoldRecord& h : r.holds) {
-      out << YAML::Flow << YAML::BeginMap;
-      out << YAML::Key << "agent" << YAML::Value << name(h.agent);
-      out << YAML::Key << "waits_for" << YAML::Value << name(h.waitsFor);
-      out << YAML::Key << "start" << YAML::Value << formatNumber(h.start);
-      out << YAML::Key << "end" << YAML::Value << formatNumber(h.end);
-      out << YAML::EndMap;
-    }
-    out << YAML::EndSeq;
-  }
-  if (!r.executed.empty()) {
-    // The motion as executed, [t, x, y] per waypoint, so that render draws what happened.
-    out << YAML::Key << "executed" << YAML::Value << YAML::BeginMap;
-    for (std::size_t i = 0; i < r.executed.size(); ++i) {
-      out << YAML::Key << name(static_cast<int>(i)) << YAML::Value << YAML::Flow << YAML::BeginSeq;
-      for (const Waypoint& w : r.executed[i].points) {
-        out << YAML::Flow << YAML::BeginSeq << formatNumber(w.t) << formatNumber(w.p.x())
-            << formatNumber(w.p.y()) << YAML::EndSeq;
-      }
-      out << YAML::EndSeq;
-    }
-    out << YAML::EndMap;
-  }
-  out << YAML::Key << "disagreement_list" << YAML::Value << YAML::BeginSeq;
-  for (const Disagreement& d : r.disagreementList) {
-    out << YAML::BeginMap;
-    out << YAML::Key << "t" << YAML::Value << formatNumber(d.t);
-    out << YAML::Key << "a" << YAML::Value << name(d.a);
-    if (d.b >= 0) {
-      out << YAML::Key << "b" << YAML::Value << name(d.b);
-    } else {
-      out << YAML::Key << "cell" << YAML::Value << YAML::Flow << YAML::BeginSeq << d.wallCell.x
-          << d.wallCell.y << YAML::EndSeq;
-    }
-    out << YAML::Key << "seen_by" << YAML::Value << (d.sweptSaw ? "swept" : "box2d");
-    out << YAML::Key << "swept_depth" << YAML::Value << formatNumber(d.sweptDepth);
-    out << YAML::Key << "sampled_depth" << YAML::Value << formatNumber(d.sampledDepth);
-    out << YAML::EndMap;
-  }
-  out << YAML::EndSeq;
-  out << YAML::EndMap;
-  if (!out.good()) throw ToolError("cannot format the result: " + out.GetLastError());
-  writeFileAtomically(path, std::string("# wfsim simulate result\n") + out.c_str() + "\n");
-}
-
-SimResult readSimResultFile(const std::filesystem::path& path, const Scenario& scenario) {
-  const std::string file = path.string();
-  const YAML::Node root = yamlutil::loadFile(file);
-  const Reader in(file, scenario);
-  if (!root.IsMap()) throw InputError(file, "the result is not a YAML mapping");
-  SimResult r;
+// mode ... disagreements, execution: the run's settings and summary figures.
+void readFigures(const Reader& in, const YAML::Node& root, SimResult& r) {
   const std::string mode = in.text(root, "mode");
   if (mode != "detect" && mode != "physical")
     throw InputError(in.where(root["mode"]), "mode must be detect or physical");
@@ -229,6 +298,10 @@ SimResult readSimResultFile(const std::filesystem::path& path, const Scenario& s
       throw InputError(in.where(e), "execution must be timed or ordered");
     r.execution = ex == "timed" ? Execution::kTimed : Execution::kOrdered;
   }
+}
+
+// The figures files of older versions may lack: they keep their defaults there.
+void readLaterFigures(const Reader& in, const YAML::Node& root, SimResult& r) {
   auto optionalReal = [&](const char* key, double& into) {
     if (root[key]) into = in.real(root, key);
   };
@@ -242,121 +315,156 @@ SimResult readSimResultFile(const std::filesystem::path& path, const Scenario& s
   optionalReal("graph_build_time", r.graphBuildTime);
   if (root["dependencies"]) r.dependencies = in.integer<long long>(root, "dependencies");
   if (root["all_reached"]) r.allReached = in.integer<bool>(root, "all_reached");
-  if (const YAML::Node n = root["stalls"]) {
-    const Stalls st{in.real(n, "probability"), in.real(n, "min_duration"),
-                    in.real(n, "max_duration"), in.integer<std::uint64_t>(n, "seed")};
-    if (!(st.probability >= 0.0 && st.probability <= 1.0 && st.minDuration >= 0.0 &&
-          st.maxDuration >= st.minDuration && std::isfinite(st.maxDuration))) {
-      throw InputError(in.where(n), "the stalls need a probability in [0, 1], 0 <= DMIN <= DMAX");
-    }
-    r.stalls = st;
+}
+
+std::optional<Stalls> readStalls(const Reader& in, const YAML::Node& root) {
+  const YAML::Node n = root["stalls"];
+  if (!n) return std::nullopt;
+  const Stalls st{in.real(n, "probability"), in.real(n, "min_duration"), in.real(n, "max_duration"),
+                  in.integer<std::uint64_t>(n, "seed")};
+  if (!(st.probability >= 0.0 && st.probability <= 1.0 && st.minDuration >= 0.0 &&
+        st.maxDuration >= st.minDuration && std::isfinite(st.maxDuration))) {
+    throw InputError(in.where(n), "the stalls need a probability in [0, 1], 0 <= DMIN <= DMAX");
   }
-  if (const YAML::Node map = root["agents"]) {
-    if (!map.IsMap()) throw InputError(in.where(map), "'agents' must be a mapping");
-    r.agents.resize(scenario.agents.size());
-    for (const auto& kv : map) {
-      const int index = in.named(kv.first);
-      AgentOutcome& a = r.agents[index];
-      a.plannedArrival = in.real(kv.second, "planned_arrival");
-      a.arrival = in.real(kv.second, "arrival");
-      a.held = in.real(kv.second, "held");
-      a.reached = in.integer<bool>(kv.second, "reached");
-    }
+  return st;
+}
+
+std::optional<Slowdown> readSlowdown(const Reader& in, const YAML::Node& root) {
+  const YAML::Node n = root["slowdown"];
+  if (!n) return std::nullopt;
+  const Slowdown sd{in.real(n, "probability"), in.real(n, "factor"),
+                    in.integer<std::uint64_t>(n, "seed")};
+  if (!(sd.probability >= 0.0 && sd.probability <= 1.0 && sd.factor >= 1.0 &&
+        std::isfinite(sd.factor))) {
+    throw InputError(in.where(n), "the slowdown needs a probability in [0, 1], a factor >= 1");
   }
-  if (const YAML::Node list = root["holds"]) {
-    if (!list.IsSequence()) throw InputError(in.where(list), "'holds' must be a list");
-    for (const YAML::Node& n : list) {
-      const HoldRecord h{in.agent(n, "agent"), in.agent(n, "waits_for"), in.real(n, "start"),
-                         in.real(n, "end")};
-      if (!(h.start <= h.end && std::isfinite(h.end)))
-        throw InputError(in.where(n), "a hold's 'start' and 'end' must be finite, start <= end");
-      r.holds.push_back(h);
-    }
+  return sd;
+}
+
+std::vector<AgentOutcome> readAgentOutcomes(const Reader& in, const YAML::Node& root) {
+  std::vector<AgentOutcome> agents;
+  const YAML::Node map = in.byAgent(root, "agents");
+  if (!map) return agents;
+  agents.resize(in.scenario().agents.size());
+  for (const auto& kv : map) {
+    AgentOutcome& a = agents[in.named(kv.first)];
+    a.plannedArrival = in.real(kv.second, "planned_arrival");
+    a.arrival = in.real(kv.second, "arrival");
+    a.held = in.real(kv.second, "held");
+    a.reached = in.integer<bool>(kv.second, "reached");
   }
-  if (const YAML::Node map = root["executed"]) {
-    if (!map.IsMap()) throw InputError(in.where(map), "'executed' must be a mapping");
-    r.executed.resize(scenario.agents.size());
-    std::vector<bool> seen(scenario.agents.size(), false);
-    for (const auto& kv : map) {
-      const int index = in.named(kv.first);
-      if (!kv.second.IsSequence() || kv.second.size() == 0)
-        throw InputError(in.where(kv.second), "the executed motion must be a list of [t, x, y]");
-      Trajectory& tr = r.executed[index];
-      for (const YAML::Node& w : kv.second) {
-        if (!w.IsSequence() || w.size() != 3)
-          throw InputError(in.where(w), "an executed waypoint must be [t, x, y]");
-        const double t = yamlutil::number(file, w[0], "t"), x = yamlutil::number(file, w[1], "x"),
-                     y = yamlutil::number(file, w[2], "y");
-        if (!tr.points.empty() && t < tr.points.back().t)
-          throw InputError(in.where(w), "the executed motion goes back in time");
-        tr.points.push_back({t, Vec2(x, y)});
-      }
-      seen[index] = true;
-    }
-    for (std::size_t i = 0; i < seen.size(); ++i) {
-      if (!seen[i])
-        throw InputError(in.where(map),
-                         "no executed motion for agent '" + scenario.agents[i].name + "'");
-    }
+  return agents;
+}
+
+HoldRecord readHold(const Reader& in, const YAML::Node& n) {
+  const HoldRecord h{in.agent(n, "agent"), in.agent(n, "waits_for"), in.real(n, "start"),
+                     in.real(n, "end")};
+  if (!(h.start <= h.end && std::isfinite(h.end)))
+    throw InputError(in.where(n), "a hold's 'start' and 'end' must be finite, start <= end");
+  return h;
+}
+
+// One agent's executed waypoints, appended to `tr`.
+void readExecutedMotion(const Reader& in, const YAML::Node& list, Trajectory& tr) {
+  if (!list.IsSequence() || list.size() == 0)
+    throw InputError(in.where(list), "the executed motion must be a list of [t, x, y]");
+  for (const YAML::Node& w : list) {
+    if (!w.IsSequence() || w.size() != 3)
+      throw InputError(in.where(w), "an executed waypoint must be [t, x, y]");
+    const double t = yamlutil::number(in.file(), w[0], "t"),
+                 x = yamlutil::number(in.file(), w[1], "x"),
+                 y = yamlutil::number(in.file(), w[2], "y");
+    if (!tr.points.empty() && t < tr.points.back().t)
+      throw InputError(in.where(w), "the executed motion goes back in time");
+    tr.points.push_back({t, Vec2(x, y)});
   }
-  if (const YAML::Node list = root["delays"]) {
-    if (!list.IsSequence()) throw InputError(in.where(list), "'delays' must be a list");
-    for (const YAML::Node& n : list) {
-      const Delay d{in.agent(n, "agent"), in.real(n, "at"), in.real(n, "duration")};
-      if (!(d.at >= 0.0 && d.duration >= 0.0 && std::isfinite(d.at + d.duration))) {
-        throw InputError(in.where(n), "a delay's 'at' and 'duration' must be finite and >= 0");
-      }
-      r.delays.push_back(d);
-    }
+}
+
+// Every agent's executed motion, or none.
+std::vector<Trajectory> readExecuted(const Reader& in, const YAML::Node& root) {
+  std::vector<Trajectory> executed;
+  const YAML::Node map = in.byAgent(root, "executed");
+  if (!map) return executed;
+  const std::vector<Agent>& agents = in.scenario().agents;
+  executed.resize(agents.size());
+  std::vector<bool> seen(agents.size(), false);
+  for (const auto& kv : map) {
+    const int index = in.named(kv.first);
+    readExecutedMotion(in, kv.second, executed[index]);
+    seen[index] = true;
   }
-  if (const YAML::Node n = root["slowdown"]) {
-    const Slowdown sd{in.real(n, "probability"), in.real(n, "factor"),
-                      in.integer<std::uint64_t>(n, "seed")};
-    if (!(sd.probability >= 0.0 && sd.probability <= 1.0 && sd.factor >= 1.0 &&
-          std::isfinite(sd.factor))) {
-      throw InputError(in.where(n), "the slowdown needs a probability in [0, 1], a factor >= 1");
-    }
-    r.slowdown = sd;
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    if (!seen[i])
+      throw InputError(in.where(map), "no executed motion for agent '" + agents[i].name + "'");
   }
-  const YAML::Node contacts = in.require(root, "contacts");
-  if (!contacts.IsSequence()) throw InputError(in.where(contacts), "'contacts' must be a list");
-  for (const YAML::Node& n : contacts) {
-    ContactRecord c;
-    const std::string type = in.text(n, "type");
-    if (type != "robot" && type != "wall")
-      throw InputError(in.where(n), "contact type must be robot or wall");
-    c.a = in.agent(n, "a");
-    if (type == "robot") {
-      c.b = in.agent(n, "b");
-    } else {
-      const auto [x, y] = in.pair(n, "cell");
-      c.wallCell = {static_cast<int>(x), static_cast<int>(y)};
-    }
-    c.start = in.real(n, "start");
-    c.end = in.real(n, "end");
-    const auto [px, py] = in.pair(n, "position");
-    c.position = Vec2(px, py);
-    c.maxDepth = in.real(n, "max_depth");
-    r.contacts.push_back(c);
-  }
-  if (const YAML::Node list = root["disagreement_list"]) {
-    if (!list.IsSequence()) throw InputError(in.where(list), "'disagreement_list' must be a list");
-    for (const YAML::Node& n : list) {
-      Disagreement d;
-      d.t = in.real(n, "t");
-      d.a = in.agent(n, "a");
-      if (n["b"]) {
-        d.b = in.agent(n, "b");
-      } else {
-        const auto [x, y] = in.pair(n, "cell");
-        d.wallCell = {static_cast<int>(x), static_cast<int>(y)};
-      }
-      d.sweptSaw = in.text(n, "seen_by") == "swept";
-      d.sweptDepth = in.real(n, "swept_depth");
-      d.sampledDepth = in.real(n, "sampled_depth");
-      r.disagreementList.push_back(d);
-    }
-  }
+  return executed;
+}
+
+Delay readDelay(const Reader& in, const YAML::Node& n) {
+  const Delay d{in.agent(n, "agent"), in.real(n, "at"), in.real(n, "duration")};
+  if (!(d.at >= 0.0 && d.duration >= 0.0 && std::isfinite(d.at + d.duration)))
+    throw InputError(in.where(n), "a delay's 'at' and 'duration' must be finite and >= 0");
+  return d;
+}
+
+ContactRecord readContact(const Reader& in, const YAML::Node& n) {
+  ContactRecord c;
+  const std::string type = in.text(n, "type");
+  if (type != "robot" && type != "wall")
+    throw InputError(in.where(n), "contact type must be robot or wall");
+  in.parties(n, type == "robot", c.a, c.b, c.wallCell);
+  c.start = in.real(n, "start");
+  c.end = in.real(n, "end");
+  const auto [px, py] = in.pair(n, "position");
+  c.position = Vec2(px, py);
+  c.maxDepth = in.real(n, "max_depth");
+  return c;
+}
+
+Disagreement readDisagreement(const Reader& in, const YAML::Node& n) {
+  Disagreement d;
+  d.t = in.real(n, "t");
+  in.parties(n, static_cast<bool>(n["b"]), d.a, d.b, d.wallCell);
+  d.sweptSaw = in.text(n, "seen_by") == "swept";
+  d.sweptDepth = in.real(n, "swept_depth");
+  d.sampledDepth = in.real(n, "sampled_depth");
+  return d;
+}
+
+}  // namespace
+
+void writeSimResultFile(const std::filesystem::path& path, const SimResult& r,
+                        const Scenario& scenario) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  writeFigures(out, r);
+  writeFaults(out, r, scenario);
+  writeContacts(out, r, scenario);
+  writeAgentOutcomes(out, r, scenario);
+  writeHolds(out, r, scenario);
+  writeExecuted(out, r, scenario);
+  writeDisagreements(out, r, scenario);
+  out << YAML::EndMap;
+  if (!out.good()) throw ToolError("cannot format the result: " + out.GetLastError());
+  writeFileAtomically(path, std::string("# wfsim simulate result\n") + out.c_str() + "\n");
+}
+
+SimResult readSimResultFile(const std::filesystem::path& path, const Scenario& scenario) {
+  const std::string file = path.string();
+  const YAML::Node root = yamlutil::loadFile(file);
+  const Reader in(file, scenario);
+  if (!root.IsMap()) throw InputError(file, "the result is not a YAML mapping");
+  SimResult r;
+  readFigures(in, root, r);
+  readLaterFigures(in, root, r);
+  r.stalls = readStalls(in, root);
+  r.agents = readAgentOutcomes(in, root);
+  r.holds = in.records<HoldRecord>(root, "holds", false, readHold);
+  r.executed = readExecuted(in, root);
+  r.delays = in.records<Delay>(root, "delays", false, readDelay);
+  r.slowdown = readSlowdown(in, root);
+  r.contacts = in.records<ContactRecord>(root, "contacts", true, readContact);
+  r.disagreementList = in.records<Disagreement>(root, "disagreement_list", false, readDisagreement);
   return r;
 }
 
