@@ -2,8 +2,10 @@
 
 #include <sstream>
 
+#include "io/schedule_lines.hpp"
 #include "test_util.hpp"
 #include "wfsim/errors.hpp"
+#include "wfsim/rng.hpp"
 #include "wfsim/scenario.hpp"
 
 namespace wfsim {
@@ -83,6 +85,84 @@ TEST(Scenario, MovingAiScenTakesTheFirstRows) {
   ASSERT_EQ(s.agents.size(), 2u);
   EXPECT_EQ(s.agents[1].start, (Cell{2, 0}));
   EXPECT_THROW(loadScenario(dir / "s.scen", 4), InputError);
+}
+
+// What parseScenarioYaml makes of a text, or its message (numbers exact).
+std::string scenarioReadingOf(const std::string& text, bool treeOnly) {
+  try {
+    const Scenario s =
+        treeOnly ? parseScenarioYamlTree(text, "s.yaml") : parseScenarioYaml(text, "s.yaml");
+    std::ostringstream out;
+    out.precision(17);
+    for (const Agent& a : s.agents) out << a.name << " " << a.radius << " " << a.speed << "\n";
+    writeScenarioYaml(out, s);
+    return out.str();
+  } catch (const InputError& e) {
+    return std::string("refused: ") + e.what();
+  }
+}
+
+// Scenarios in the writer's form (agents read line by line) come back as yaml-cpp reads them.
+TEST(Scenario, WrittenAgentsReadAsTheTreeReadsThem) {
+  Rng rng(3);
+  const std::vector<std::string> names = {"agent", "r_", "a.b/c-", "null", "a b", "\"q\"", "é"};
+  for (int round = 0; round < 30; ++round) {
+    Scenario s;
+    s.map = GridMap(12, 9);
+    s.map.setBlocked({5, 4}, true);
+    bool plain = true;
+    for (int i = 0; i < 1 + static_cast<int>(rng.below(6)); ++i) {
+      Agent a;
+      const std::size_t pick = rng.below(names.size());
+      plain = plain && pick < 3;
+      a.name = names[pick] + std::to_string(i);
+      a.start = {i, 0};
+      a.goal = {11 - i, 8};
+      if (rng.below(2)) a.radius = rng.uniform(0.01, 0.5);
+      if (rng.below(2)) a.speed = rng.uniform(0.1, 10.0);
+      s.agents.push_back(a);
+    }
+    std::ostringstream text;
+    writeScenarioYaml(text, s);
+    if (plain) {
+      EXPECT_TRUE(splitAgentLines(text.str())) << "not read line by line:\n" << text.str();
+    }
+    const std::string fast = scenarioReadingOf(text.str(), false);
+    EXPECT_EQ(fast.rfind("refused", 0), std::string::npos) << fast;
+    EXPECT_EQ(fast, scenarioReadingOf(text.str(), true));
+  }
+}
+
+// Texts near the writer's form, good and bad: the line reader gives way to yaml-cpp, so the
+// scenario or the one-line message is the same as before it existed.
+TEST(Scenario, OtherAgentSpellingsReadAsTheTreeReadsThem) {
+  const std::string head = "map: {dimensions: [4, 3], obstacles: []}\nagents:\n";
+  const std::string a = "  - {name: a, start: [0, 0], goal: [3, 2]}\n";
+  const std::vector<std::string> texts = {
+      head + a + "  - {name: b, start: [1, 0], goal: [2, 2], radius: 0}\n",     // not positive
+      head + a + "  - {name: b, start: [1, 0], goal: [2, 2], speed: -1}\n",     // not positive
+      head + a + "  - {name: b, start: [1, 0], goal: [2, 2], radius: .inf}\n",  // not finite
+      head + a + "  - {name: b, start: [01, 0], goal: [2, 2]}\n",               // not the writer's
+      head + a + "  - {name: b, start: [1, 0], goal: [2, 2], speed: 2, radius: 0.3}\n",
+      head + a + "  - {name: null, start: [1, 0], goal: [2, 2]}\n",  // a name it quotes
+      head + a + "  - {name: a, start: [1, 0], goal: [2, 2]}\n",     // a name twice
+      head + a + "  - {name: b, start: [3, 2], goal: [2, 2]}\n",     // a start on a goal
+      head + a + "  - {name: b, start: [9, 0], goal: [2, 2]}\n",     // out of bounds
+      head + a + "  - {name: b, start: [1, 0], goal: [2, 2]} # c\n",
+      head + a + "  # a comment\n",
+      head + a + "\n  - {name: b, start: [1, 0], goal: [2, 2]}\n",  // a blank line
+      head + "  - {name: a, start: [0, 0], goal: [3, 2]}\r\n",      // CRLF
+      head + a + "agents:\n" + a,                                   // a second section
+      head + a + "radius: 0.6\n",                                   // a default refused
+      head + a + "speed: 4\n",                                      // a default taken
+      head + a + "tasks: []\n",                                     // lifelong
+      head + a + "---\nagents: []\n",                               // a second document
+      "map: {dimensions: [4, 3], obstacles: []}\nnote: \"x\nagents:\n" + a + "  \"\n",
+      "agents:\n" + a + "map: {dimensions: [4, 3]}\nmap: {dimensions: [4, 3]}\n",
+  };
+  for (const std::string& text : texts) {
+    EXPECT_EQ(scenarioReadingOf(text, false), scenarioReadingOf(text, true)) << text;
+  }
 }
 
 }  // namespace

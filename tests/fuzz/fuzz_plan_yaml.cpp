@@ -35,37 +35,30 @@ bool sameStats(const Statistics& a, const Statistics& b) {
   return true;
 }
 
-// A reading as text: the plan as written (numbers exact), or the refusal's message.
-std::string readingOf(const std::string& text, bool treeOnly) {
-  try {
-    const wfsim::Plan p = treeOnly ? wfsim::parsePlanYamlTree(text, "fuzz-plan.yaml")
-                                   : wfsim::parsePlanYaml(text, "fuzz-plan.yaml");
-    std::ostringstream out;
-    out << p.source.scenario << "\n" << p.source.agents << "\n";
-    wfsim::writePlanYaml(out, p);
-    return out.str();
-  } catch (const wfsim::InputError& e) {
-    return std::string("refused: ") + e.what();
-  }
+// The plan read with the schedule's line reader, or by yaml-cpp alone.
+wfsim::Plan readPlan(const std::string& text, bool treeOnly) {
+  return treeOnly ? wfsim::parsePlanYamlTree(text, "fuzz-plan.yaml")
+                  : wfsim::parsePlanYaml(text, "fuzz-plan.yaml");
 }
 
-void sameAsTree(const std::string& text) {
-  const std::string fast = readingOf(text, false);
-  if (fast != readingOf(text, true))
-    wfsim::fuzz::roundTripBroken("the line reader and yaml-cpp differ; line reader:\n" + fast,
-                                 text);
+// The plan as written, numbers exact, with its source.
+std::string shownPlan(const wfsim::Plan& p) {
+  std::ostringstream out;
+  out << p.source.scenario << "\n" << p.source.agents << "\n";
+  wfsim::writePlanYaml(out, p);
+  return out.str();
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace wfsim;
-  sameAsTree(fuzz::text(data, size));
+  fuzz::lineReaderAgrees(fuzz::text(data, size), readPlan, shownPlan);
   fuzz::acceptOrRefuse([&] {
     const Plan plan = parsePlanYaml(fuzz::text(data, size), "fuzz-plan.yaml");
     std::ostringstream out;
     writePlanYaml(out, plan);
-    sameAsTree(out.str());
+    fuzz::lineReaderAgrees(out.str(), readPlan, shownPlan);
     Plan back;
     try {
       back = parsePlanYaml(out.str(), "written-plan.yaml");

@@ -34,4 +34,20 @@ void acceptOrRefuse(F&& read) {
   }
 }
 
+// A line reader agrees with yaml-cpp alone: read(text, treeOnly) gives the same result both ways,
+// compared as show(result), or refuses the text with the same message.
+template <class Read, class Show>
+void lineReaderAgrees(const std::string& text, Read&& read, Show&& show) {
+  auto reading = [&](bool treeOnly) {
+    try {
+      return show(read(text, treeOnly));
+    } catch (const InputError& e) {
+      return std::string("refused: ") + e.what();
+    }
+  };
+  const std::string fast = reading(false);
+  if (fast != reading(true))
+    roundTripBroken("the line reader and yaml-cpp differ; line reader:\n" + fast, text);
+}
+
 }  // namespace wfsim::fuzz

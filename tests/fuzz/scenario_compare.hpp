@@ -3,15 +3,34 @@
 #include <sstream>
 
 #include "fuzz_util.hpp"
+#include "io/schedule_lines.hpp"
 #include "wfsim/scenario.hpp"
 
 namespace wfsim::fuzz {
 
-// Writes the scenario with its map inline, reads it back and compares field by field.
+// A scenario YAML text read with the agents' line reader, or by yaml-cpp alone. Map files are
+// looked up beside a folder that does not exist, so only inline maps load.
+inline Scenario readScenario(const std::string& text, bool treeOnly) {
+  const char* const path = "/nonexistent-wfsim-fuzz/s.yaml";
+  return treeOnly ? parseScenarioYamlTree(text, path) : parseScenarioYaml(text, path);
+}
+
+// The scenario as written, with each agent's exact radius and speed.
+inline std::string shownScenario(const Scenario& s) {
+  std::ostringstream out;
+  out.precision(17);
+  for (const Agent& a : s.agents) out << a.name << " " << a.radius << " " << a.speed << "\n";
+  writeScenarioYaml(out, s);
+  return out.str();
+}
+
+// Writes the scenario with its map inline, reads it back (the line reader agreeing with yaml-cpp
+// on the text) and compares field by field.
 inline void scenarioRoundTrip(Scenario s) {
   s.mapFile.clear();
   std::ostringstream out;
   writeScenarioYaml(out, s);
+  lineReaderAgrees(out.str(), readScenario, shownScenario);
   Scenario back;
   try {
     back = parseScenarioYaml(out.str(), "written.yaml");

@@ -280,15 +280,13 @@ Plan parsePlanYamlTree(const std::string& yamlText, const std::string& file) {
 }
 
 Plan parsePlanYaml(const std::string& yamlText, const std::string& file) {
-  if (std::optional<ScheduleLines> lines = splitScheduleLines(yamlText)) {
-    try {
-      if (std::optional<Plan> plan = planFromTree(file, loadText(lines->rest, file), &*lines))
-        return std::move(*plan);
-    } catch (const InputError&) {
-      // Refused: the whole text is read below, so that the message is the tree's own.
-    }
-  }
-  return parsePlanYamlTree(yamlText, file);
+  return readLinesOrTree<Plan>(
+      [&]() -> std::optional<Plan> {
+        std::optional<ScheduleLines> lines = splitScheduleLines(yamlText);
+        if (!lines) return std::nullopt;
+        return planFromTree(file, loadText(lines->rest, file), &*lines);
+      },
+      [&] { return parsePlanYamlTree(yamlText, file); });
 }
 
 void matchScheduleToScenario(Plan& plan, const Scenario& scenario, const std::string& where) {

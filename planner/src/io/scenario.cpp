@@ -4,10 +4,12 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "io/input_file.hpp"
+#include "io/schedule_lines.hpp"
 #include "io/yaml_util.hpp"
 #include "wfsim/errors.hpp"
 
@@ -94,15 +96,49 @@ void parseTasks(const std::string& file, const YAML::Node& root, Scenario& s) {
   }
 }
 
-}  // namespace
-
-Scenario loadScenarioYaml(const std::filesystem::path& path) {
-  return parseScenarioYaml(readRegularFile(path, kMaxYamlBytes), path);
+// One agent of the tree's 'agents' list; `radius` and `speed` are the scenario's defaults.
+Agent parseAgent(const std::string& file, const YAML::Node& a, const Scenario& s, double radius,
+                 double speed) {
+  if (!a.IsMap()) throw InputError(where(file, a), "an agent must be a mapping");
+  Agent agent;
+  agent.name =
+      a["name"] ? text(file, a["name"], "name") : "agent" + std::to_string(s.agents.size());
+  agent.start = parseCell(file, require(file, a, "start", "agent '" + agent.name + "'"), "start");
+  // A lifelong robot has no goal of its own: its tasks give it one after another.
+  agent.goal =
+      s.lifelong && !a["goal"]
+          ? agent.start
+          : parseCell(file, require(file, a, "goal", "agent '" + agent.name + "'"), "goal");
+  agent.radius = a["radius"] ? positive(file, a["radius"], "radius") : radius;
+  agent.speed = a["speed"] ? positive(file, a["speed"], "speed") : speed;
+  for (const auto& kv : a) {
+    const std::string key = keyText(file, kv.first);
+    if (key != "name" && key != "start" && key != "goal" && key != "radius" && key != "speed") {
+      throw InputError(where(file, kv.first), "unknown agent key '" + key + "'");
+    }
+  }
+  return agent;
 }
 
-Scenario parseScenarioYaml(const std::string& yamlText, const std::filesystem::path& path) {
+// The agent of a line the line reader took, with the scenario's defaults; nothing when a value
+// is one the tree refuses.
+std::optional<Agent> agentOf(const AgentLine& line, double radius, double speed) {
+  Agent agent;
+  agent.name = line.name;
+  agent.start = line.start;
+  agent.goal = line.goal;
+  agent.radius = line.radius.value_or(radius);
+  agent.speed = line.speed.value_or(speed);
+  if (agent.radius <= 0.0 || agent.speed <= 0.0) return std::nullopt;
+  return agent;
+}
+
+// The scenario from its YAML tree; with `lines`, the tree's 'agents' has no value and the agents
+// are theirs. Nothing when the lines are not where the tree's 'agents' is: then the caller reads
+// the whole text.
+std::optional<Scenario> scenarioFromTree(const YAML::Node& root, const std::filesystem::path& path,
+                                         const AgentLines* lines) {
   const std::string file = path.string();
-  const YAML::Node root = loadText(yamlText, file);
   if (!root.IsMap()) throw InputError(file, "the scenario is not a YAML mapping");
   Scenario s;
   const YAML::Node mapNode = require(file, root, "map", "the scenario");
@@ -117,39 +153,30 @@ Scenario parseScenarioYaml(const std::string& yamlText, const std::filesystem::p
   double radius = kDefaultRadius, speed = kDefaultSpeed;
   if (root["radius"]) radius = positive(file, root["radius"], "radius");
   if (root["speed"]) speed = positive(file, root["speed"], "speed");
+  int agentsLine = -1;
   for (const auto& kv : root) {
     const std::string key = keyText(file, kv.first);
     if (key != "map" && key != "radius" && key != "speed" && key != "agents" && key != "tasks" &&
         key != "parking") {
       throw InputError(where(file, kv.first), "unknown key '" + key + "'");
     }
+    if (key == "agents") agentsLine = kv.first.Mark().line;
   }
   s.lifelong = static_cast<bool>(root["tasks"]);
   if (root["parking"] && !s.lifelong) {
     throw InputError(where(file, root["parking"]), "'parking' needs 'tasks' (a lifelong scenario)");
   }
   const YAML::Node agents = require(file, root, "agents", "the scenario");
-  if (!agents.IsSequence()) throw InputError(where(file, agents), "'agents' must be a list");
-  for (const YAML::Node& a : agents) {
-    if (!a.IsMap()) throw InputError(where(file, a), "an agent must be a mapping");
-    Agent agent;
-    agent.name =
-        a["name"] ? text(file, a["name"], "name") : "agent" + std::to_string(s.agents.size());
-    agent.start = parseCell(file, require(file, a, "start", "agent '" + agent.name + "'"), "start");
-    // A lifelong robot has no goal of its own: its tasks give it one after another.
-    agent.goal =
-        s.lifelong && !a["goal"]
-            ? agent.start
-            : parseCell(file, require(file, a, "goal", "agent '" + agent.name + "'"), "goal");
-    agent.radius = a["radius"] ? positive(file, a["radius"], "radius") : radius;
-    agent.speed = a["speed"] ? positive(file, a["speed"], "speed") : speed;
-    for (const auto& kv : a) {
-      const std::string key = keyText(file, kv.first);
-      if (key != "name" && key != "start" && key != "goal" && key != "radius" && key != "speed") {
-        throw InputError(where(file, kv.first), "unknown agent key '" + key + "'");
-      }
+  if (lines) {
+    if (!agents.IsNull() || agentsLine != lines->headerLine) return std::nullopt;
+    for (const AgentLine& line : lines->agents) {
+      std::optional<Agent> agent = agentOf(line, radius, speed);
+      if (!agent) return std::nullopt;
+      s.agents.push_back(std::move(*agent));
     }
-    s.agents.push_back(agent);
+  } else {
+    if (!agents.IsSequence()) throw InputError(where(file, agents), "'agents' must be a list");
+    for (const YAML::Node& a : agents) s.agents.push_back(parseAgent(file, a, s, radius, speed));
   }
   std::set<std::string> names;
   for (const Agent& a : s.agents) {
@@ -160,6 +187,26 @@ Scenario parseScenarioYaml(const std::string& yamlText, const std::filesystem::p
   checkScenario(s, file);
   if (s.lifelong) checkTasks(s, file);
   return s;
+}
+
+}  // namespace
+
+Scenario loadScenarioYaml(const std::filesystem::path& path) {
+  return parseScenarioYaml(readRegularFile(path, kMaxYamlBytes), path);
+}
+
+Scenario parseScenarioYamlTree(const std::string& yamlText, const std::filesystem::path& path) {
+  return *scenarioFromTree(loadText(yamlText, path.string()), path, nullptr);
+}
+
+Scenario parseScenarioYaml(const std::string& yamlText, const std::filesystem::path& path) {
+  return readLinesOrTree<Scenario>(
+      [&]() -> std::optional<Scenario> {
+        std::optional<AgentLines> lines = splitAgentLines(yamlText);
+        if (!lines) return std::nullopt;
+        return scenarioFromTree(loadText(lines->rest, path.string()), path, &*lines);
+      },
+      [&] { return parseScenarioYamlTree(yamlText, path); });
 }
 
 Scenario parseMovingAiScen(const std::string& text, const std::string& file, int agentLimit,
