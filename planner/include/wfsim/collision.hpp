@@ -177,8 +177,14 @@ bool discLineOfSight(const GridMap& map, const Vec2& a, const Vec2& b, double r,
                      const std::vector<std::uint8_t>* extraBlocked);
 
 // The same for walls; the cells marked in `occupied` instead each hold a disc of radius
-// occupantRadius at their centre, which the swept disc may touch but not overlap.
+// occupantRadius at their centre, which the swept disc may touch but not overlap (within the
+// planning tolerance). With `authorsTouch` a disc blocks as in the authors' AA-Repair: when its
+// centre's distance from the segment (|cross| / length where it projects inside), in floating
+// point, is below r + occupantRadius widened by one unit in the last place (their radius
+// sqrt(2.0) / 4.0 is one above kDefaultRadius). Exactly touching segments are then blocked or
+// not by the rounding of that quotient, as in theirs.
 bool discLineOfSightAmongDiscs(const GridMap& map, const Vec2& a, const Vec2& b, double r,
-                               const std::vector<std::uint8_t>& occupied, double occupantRadius);
+                               const std::vector<std::uint8_t>& occupied, double occupantRadius,
+                               bool authorsTouch = false);
 
 }  // namespace wfsim

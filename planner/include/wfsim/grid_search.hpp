@@ -8,6 +8,21 @@
 
 namespace wfsim {
 
+// How the any-angle search orders and prunes (both 4-connected, both exact for the disc against
+// walls); the order of the names is that of AA-Repair's `search` parameter.
+enum class AnyAngleRule {
+  // Lazy Theta* (Nash et al. 2010): f = g + h, ties towards the larger g, then the cell index; a
+  // path may pass a resting disc touching (within the planning tolerance).
+  kLazyTheta,
+  // Theta* as in the authors' AA-Repair (branch AA-Repair, aa_sipp.cpp): the line of sight from
+  // the parent's parent is checked when a cell is generated; a cell is queued under the f of the
+  // cardinal step, g(expanded cell) + 1 + h, even when it takes the parent's parent and so the
+  // shorter g; ties towards the larger g, then the higher row (y), then the first queued; a
+  // queued cell is replaced only by a g smaller by 1e-6 or more; resting discs block as
+  // discLineOfSightAmongDiscs(..., authorsTouch). It gives their paths exactly.
+  kAuthorsTheta,
+};
+
 // Reusable single-agent searches on the grid: flat arrays by cell index, no allocation per call
 // after the first.
 class GridSearch {
@@ -22,7 +37,8 @@ class GridSearch {
   // enter such a cell, and its disc keeps clear of that one (touching allowed).
   std::vector<Cell> thetaStar(Cell start, Cell goal, double radius,
                               const std::vector<std::uint8_t>* extraBlocked,
-                              double occupantRadius = -1.0);
+                              double occupantRadius = -1.0,
+                              AnyAngleRule rule = AnyAngleRule::kLazyTheta);
 
  private:
   // One 16-byte record per cell, so that a visit touches one cache line, not four arrays.
@@ -51,6 +67,25 @@ class GridSearch {
       return a.cell < b.cell;
     }
   };
+  // The authors' Theta*: f, then the larger g, then the higher row, then the first queued.
+  struct ThetaEntry {
+    double f;
+    double g;
+    int cell;
+    int row;
+    std::uint32_t seq;
+    static bool before(const ThetaEntry& a, const ThetaEntry& b) {
+      if (a.f != b.f) return a.f < b.f;
+      if (a.g != b.g) return a.g > b.g;
+      if (a.row != b.row) return a.row > b.row;
+      return a.seq < b.seq;
+    }
+  };
+  std::vector<Cell> authorsTheta(Cell start, Cell goal, double radius,
+                                 const std::vector<std::uint8_t>* extraBlocked,
+                                 double occupantRadius);
+  std::uint32_t nextRun();
+  std::vector<Cell> pathTo(int t) const;
   template <bool kAnyAngle>
   std::vector<Cell> search(Cell start, Cell goal, double radius,
                            const std::vector<std::uint8_t>* extraBlocked, double occupantRadius);
@@ -59,6 +94,7 @@ class GridSearch {
   std::vector<NodeState> node_;
   std::vector<CardinalEntry> cardinalOpen_;  // 4-ary heaps, kept between calls
   std::vector<AnyAngleEntry> anyAngleOpen_;
+  std::vector<ThetaEntry> thetaOpen_;
   std::uint32_t run_ = 0;
 };
 

@@ -63,8 +63,24 @@ bool discLineOfSight(const GridMap& map, const Vec2& a, const Vec2& b, double r,
 }
 
 bool discLineOfSightAmongDiscs(const GridMap& map, const Vec2& a, const Vec2& b, double r,
-                               const std::vector<std::uint8_t>& occupied, double occupantRadius) {
+                               const std::vector<std::uint8_t>& occupied, double occupantRadius,
+                               bool authorsTouch) {
   const double clearance = r + occupantRadius;
+  const Vec2 d = b - a;
+  const double length2 = d.squaredNorm();
+  // Their radius sqrt(2.0) / 4.0 is one unit in the last place above kDefaultRadius.
+  const double authorsClearance = authorsTouch ? std::nextafter(clearance, kInfinity) : clearance;
+  // The authors' distance: the perpendicular one where the centre projects onto the segment.
+  auto occupantBlocks = [&](Cell c) {
+    const Vec2 p = centerOf(c);
+    if (!authorsTouch)
+      return clearance - std::sqrt(pointSegmentDistance2(p, a, b)) > kPlanningTolerance;
+    const Vec2 w = p - a;
+    const double along = w.dot(d);
+    if (along <= 0.0 || along >= length2 || length2 == 0.0)
+      return std::sqrt(pointSegmentDistance2(p, a, b)) < authorsClearance;
+    return std::abs(d.x() * w.y() - d.y() * w.x()) / std::sqrt(length2) < authorsClearance;
+  };
   // Theta*'s inner loop: read the masks directly, one bounds test per cell.
   const unsigned width = static_cast<unsigned>(map.width());
   const unsigned height = static_cast<unsigned>(map.height());
@@ -74,8 +90,7 @@ bool discLineOfSightAmongDiscs(const GridMap& map, const Vec2& a, const Vec2& b,
     const bool inside = static_cast<unsigned>(c.x) < width && static_cast<unsigned>(c.y) < height;
     const std::size_t i = inside ? static_cast<std::size_t>(c.y) * width + c.x : 0;
     if (!inside || blocked[i]) return r - segmentCellDistance(a, b, c) > kPlanningTolerance;
-    return occ[i] &&
-           clearance - std::sqrt(pointSegmentDistance2(centerOf(c), a, b)) > kPlanningTolerance;
+    return occ[i] && occupantBlocks(c);
   });
 }
 

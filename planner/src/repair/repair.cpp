@@ -28,7 +28,8 @@ struct EgocentricPaths {
 // searches are independent, so `threads` run them side by side (agent i on thread i % threads),
 // each with its own search and mask: the paths are those of one thread.
 EgocentricPaths egocentricPaths(const Scenario& s, bool anyAngle, int threads,
-                                const Deadline& deadline) {
+                                const Deadline& deadline,
+                                AnyAngleRule rule = AnyAngleRule::kLazyTheta) {
   const std::size_t n = s.agents.size();
   std::vector<std::vector<Cell>> paths(n);
   std::vector<std::uint8_t> searched(n, 0);
@@ -43,7 +44,7 @@ EgocentricPaths egocentricPaths(const Scenario& s, bool anyAngle, int threads,
       const Agent& a = s.agents[i];
       mask[s.map.index(a.start)] = 0;
       mask[s.map.index(a.goal)] = 0;
-      paths[i] = anyAngle ? search.thetaStar(a.start, a.goal, a.radius, &mask, occupantRadius)
+      paths[i] = anyAngle ? search.thetaStar(a.start, a.goal, a.radius, &mask, occupantRadius, rule)
                           : search.aStar(a.start, a.goal, &mask);
       mask[s.map.index(a.start)] = 1;
       mask[s.map.index(a.goal)] = 1;
@@ -336,12 +337,20 @@ class RepairPlanner : public Planner {
   explicit RepairPlanner(bool anyAngle) : anyAngle_(anyAngle) {}
   std::string name() const override { return anyAngle_ ? "aa-repair" : "c-repair"; }
   std::vector<ParamSpec> parameters() const override {
-    return {realParam("delta", 0.1, 0.0, kInfinity, "Wait increment (seconds)", true), orderParam(),
-            integerParam("threads", 1, 1, 64,
-                         "Threads for the egocentric searches (the plan is the same for any)"),
-            realParam("fallback", 0, 0, 1e9,
-                      "K > 0: an agent arriving later than K times its path's travel time is "
-                      "planned by SIPP instead if that arrives earlier (not in the paper; 0 off)")};
+    std::vector<ParamSpec> specs = {
+        realParam("delta", 0.1, 0.0, kInfinity, "Wait increment (seconds)", true), orderParam(),
+        integerParam("threads", 1, 1, 64,
+                     "Threads for the egocentric searches (the plan is the same for any)"),
+        realParam("fallback", 0, 0, 1e9,
+                  "K > 0: an agent arriving later than K times its path's travel time is "
+                  "planned by SIPP instead if that arrives earlier (not in the paper; 0 off)")};
+    if (anyAngle_) {
+      specs.push_back(choiceParam("search", {"lazy-theta", "authors-theta"}, 0,
+                                  "Egocentric any-angle search: Lazy Theta*, or Theta* with the "
+                                  "queue, tie and line-of-sight rules of the authors' AA-Repair "
+                                  "(their paths exactly)"));
+    }
+    return specs;
   }
 
   PlannerResult solve(const Scenario& scenario, const ParamValues& params,
@@ -349,8 +358,10 @@ class RepairPlanner : public Planner {
     const std::vector<int> order =
         priorityOrder(scenario, params.choice<PriorityOrder>("order"), params.seed);
     const double delta = params.real("delta");
-    const EgocentricPaths ego =
-        egocentricPaths(scenario, anyAngle_, static_cast<int>(params.integer("threads")), deadline);
+    const AnyAngleRule rule =
+        anyAngle_ ? params.choice<AnyAngleRule>("search") : AnyAngleRule::kLazyTheta;
+    const EgocentricPaths ego = egocentricPaths(
+        scenario, anyAngle_, static_cast<int>(params.integer("threads")), deadline, rule);
     const double searchTime = deadline.elapsed();
     if (!ego.failure.empty()) {
       return failure(deadline.passed() ? StatusKind::kTimeLimit : StatusKind::kFailed, ego.failure);

@@ -62,9 +62,109 @@ std::vector<Cell> GridSearch::aStar(Cell start, Cell goal,
 
 std::vector<Cell> GridSearch::thetaStar(Cell start, Cell goal, double radius,
                                         const std::vector<std::uint8_t>* extraBlocked,
-                                        double occupantRadius) {
+                                        double occupantRadius, AnyAngleRule rule) {
   if (radius < 0.0) return search<false>(start, goal, radius, extraBlocked, occupantRadius);
+  if (rule == AnyAngleRule::kAuthorsTheta)
+    return authorsTheta(start, goal, radius, extraBlocked, occupantRadius);
   return search<true>(start, goal, radius, extraBlocked, occupantRadius);
+}
+
+std::uint32_t GridSearch::nextRun() {
+  if (++run_ >= (1u << 31)) {
+    for (NodeState& n : node_) n.mark = 0;
+    run_ = 1;
+  }
+  return run_ << 1;
+}
+
+std::vector<Cell> GridSearch::pathTo(int t) const {
+  std::vector<Cell> path;
+  for (int i = t;; i = node_[i].parent) {
+    path.push_back(map_.cellAt(i));
+    if (node_[i].parent == i) break;
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+// Theta* with the authors' rules (AnyAngleRule::kAuthorsTheta). A cell's g only ever drops, by at
+// least 1e-6 (theirs keeps the queued cell otherwise), so a popped entry is live when its g is the
+// cell's; the keys are distinct (seq), so the pops come in one order from any heap.
+std::vector<Cell> GridSearch::authorsTheta(Cell start, Cell goal, double radius,
+                                           const std::vector<std::uint8_t>* extraBlocked,
+                                           double occupantRadius) {
+  const std::uint32_t touched = nextRun(), closed = touched | 1u;
+  const int width = map_.width(), height = map_.height();
+  if (map_.blocked(start) || map_.blocked(goal)) return {};
+  const int s = map_.index(start), t = map_.index(goal);
+  const std::uint8_t* blockedMask = map_.blockedMask().data();
+  const std::uint8_t* extra = extraBlocked ? extraBlocked->data() : nullptr;
+  const bool discs = extraBlocked && occupantRadius >= 0.0;
+  auto sight = [&](const Vec2& a, const Vec2& b) {
+    return discs ? discLineOfSightAmongDiscs(map_, a, b, radius, *extraBlocked, occupantRadius,
+                                             /*authorsTouch=*/true)
+                 : discLineOfSight(map_, a, b, radius, extraBlocked);
+  };
+  NodeState* node = node_.data();
+  auto touch = [&](int i) -> NodeState& {
+    NodeState& n = node[i];
+    if ((n.mark & ~1u) != touched) {
+      n.mark = touched;
+      n.g = kInfinity;
+      n.parent = -1;
+    }
+    return n;
+  };
+  const Vec2 goalP = centerOf(goal);
+  std::vector<ThetaEntry>& open = thetaOpen_;
+  open.clear();
+  std::uint32_t seq = 0;
+  const auto before = [](const ThetaEntry& x, const ThetaEntry& y) {
+    return ThetaEntry::before(x, y);
+  };
+  touch(s);
+  node[s].g = 0.0;
+  node[s].parent = s;
+  heapPush(open, ThetaEntry{(centerOf(start) - goalP).norm(), 0.0, s, start.y, seq++}, before);
+  // The successors in the order the authors' search queues them: +y, +x, -x, -y.
+  constexpr int kStep[4][2] = {{0, 1}, {1, 0}, {-1, 0}, {0, -1}};
+  while (!open.empty()) {
+    const ThetaEntry e = heapPop(open, before);
+    NodeState& cur = node[e.cell];
+    if (cur.mark == closed || e.g != cur.g) continue;
+    cur.mark = closed;
+    if (e.cell == t) break;
+    const Cell c = map_.cellAt(e.cell);
+    const int par = cur.parent;
+    const bool hasParent = par != e.cell;
+    const Vec2 parP = centerOf(map_.cellAt(par));
+    const double parG = node[par].g;
+    for (const auto& step : kStep) {
+      const Cell nb{c.x + step[0], c.y + step[1]};
+      if (static_cast<unsigned>(nb.x) >= static_cast<unsigned>(width) ||
+          static_cast<unsigned>(nb.y) >= static_cast<unsigned>(height))
+        continue;
+      const int ni = nb.y * width + nb.x;
+      if (blockedMask[ni] || (extra && extra[ni] && ni != t && ni != s)) continue;
+      NodeState& next = touch(ni);
+      if (next.mark == closed) continue;
+      const Vec2 nbP = centerOf(nb);
+      double g = cur.g + 1.0;
+      // Queued under the cardinal step's f even when the parent's parent is taken.
+      const double f = g + (nbP - goalP).norm();
+      int from = e.cell;
+      if (hasParent && par != ni && sight(parP, nbP)) {
+        g = parG + (parP - nbP).norm();
+        from = par;
+      }
+      if (next.g - g < 1e-6) continue;
+      next.g = g;
+      next.parent = from;
+      heapPush(open, ThetaEntry{f, g, ni, nb.y, seq++}, before);
+    }
+  }
+  if (node[t].mark != closed) return {};
+  return pathTo(t);
 }
 
 // kAnyAngle false is plain 4-connected A*; true is Lazy Theta* (Nash et al. 2010): a generated
@@ -75,11 +175,7 @@ template <bool kAnyAngle>
 std::vector<Cell> GridSearch::search(Cell start, Cell goal, double radius,
                                      const std::vector<std::uint8_t>* extraBlocked,
                                      double occupantRadius) {
-  if (++run_ >= (1u << 31)) {
-    for (NodeState& n : node_) n.mark = 0;
-    run_ = 1;
-  }
-  const std::uint32_t touched = run_ << 1, closed = touched | 1u;
+  const std::uint32_t touched = nextRun(), closed = touched | 1u;
   const int width = map_.width(), height = map_.height();
   // The cell of an index without an integer division (a multiplication, then at most one step).
   const double perRow = 1.0 / width;
@@ -212,13 +308,7 @@ std::vector<Cell> GridSearch::search(Cell start, Cell goal, double radius,
     }
   }
   if (node[t].mark != closed) return {};
-  std::vector<Cell> path;
-  for (int i = t;; i = node[i].parent) {
-    path.push_back(map_.cellAt(i));
-    if (node[i].parent == i) break;
-  }
-  std::reverse(path.begin(), path.end());
-  return path;
+  return pathTo(t);
 }
 
 double pathLength(const std::vector<Cell>& path) {
