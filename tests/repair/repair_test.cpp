@@ -291,6 +291,63 @@ TEST(Repair, AnyAnglePathsPassOtherEndpointsTouching) {
   EXPECT_FALSE(discLineOfSightAmongDiscs(map, {0, 0}, {5, 2}, r, nearer, r));
 }
 
+// The authors' Theta* (AA-Repair's `search=authors-theta`) queues a cell under the f of the
+// cardinal step even when it takes its parent's parent: here that finds (3,8)-(4,6)-(6,2)-(7,1),
+// 8.122 long, although (3,8) sees (7,1) directly (8.062). The expected path is the one an
+// independent re-implementation of their findPath (per-row open lists, findMin, addOpen,
+// lineofsight.h's checkLine) returns on this map; with f = g + h the same search goes straight.
+TEST(Repair, AuthorsThetaQueuesUnderTheCardinalStepsF) {
+  GridMap map(10, 10);
+  for (Cell c : {Cell{3, 9}, Cell{4, 0}, Cell{6, 5}, Cell{6, 7}, Cell{9, 0}})
+    map.setBlocked(c, true);
+  std::vector<std::uint8_t> endpoint(map.cellCount(), 0);
+  for (Cell c : {Cell{0, 2}, Cell{2, 1}, Cell{3, 3}, Cell{4, 8}, Cell{7, 0}, Cell{8, 0}})
+    endpoint[map.index(c)] = 1;
+  const double r = kDefaultRadius;
+  GridSearch search(map);
+  const std::vector<Cell> path =
+      search.thetaStar({3, 8}, {7, 1}, r, &endpoint, r, AnyAngleRule::kAuthorsTheta);
+  const std::vector<Cell> expected = {{3, 8}, {4, 6}, {6, 2}, {7, 1}};
+  EXPECT_EQ(path, expected);
+  EXPECT_TRUE(discLineOfSightAmongDiscs(map, {3, 8}, {7, 1}, r, endpoint, r, true));
+  EXPECT_GT(pathLength(path), (centerOf({7, 1}) - centerOf({3, 8})).norm() + 0.05);
+}
+
+// Exactly touching (a 45-degree segment passing the centre of a diagonal neighbour's cell at
+// 1/sqrt(2) = 2r) the authors' test |cross| / length < 2 (sqrt(2.0) / 4.0) is decided by rounding:
+// blocked for the diagonals of length 1, 2, 4 and 5 cells, not for 3, 6 and 7. Without
+// authorsTouch a segment may always pass touching.
+TEST(Repair, AuthorsLineOfSightDecidesExactTouchingByTheirRounding) {
+  const GridMap map(9, 9);
+  const double r = kDefaultRadius;
+  std::vector<std::uint8_t> endpoint(map.cellCount(), 0);
+  endpoint[map.index({1, 0})] = 1;
+  for (int k : {1, 2, 3, 4, 5, 6, 7}) {
+    const bool blocked = k != 3 && k != 6 && k != 7;
+    const Vec2 a(0, 0), b(k, k);
+    EXPECT_EQ(discLineOfSightAmongDiscs(map, a, b, r, endpoint, r, true), !blocked) << k;
+    EXPECT_TRUE(discLineOfSightAmongDiscs(map, a, b, r, endpoint, r)) << k;
+  }
+}
+
+// AA-Repair with the authors' search: valid plans (validator and dense sampled oracle) on small
+// random crowded instances, every segment in sight by its rule.
+TEST(Repair, AuthorsThetaPlansAreValid) {
+  Rng rng(977);
+  const int trials = testing::sanitized() ? 3 : 8;
+  int planned = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    const std::optional<Scenario> drawn = randomInstance(rng, 5, 0.1, 10, 8);
+    if (!drawn) continue;
+    const std::string what = "trial " + std::to_string(trial);
+    const Plan plan = testing::runAlgo("aa-repair", *drawn, {{"search", "authors-theta"}}).plan;
+    ASSERT_TRUE(solved(plan)) << what;
+    expectCollisionFree(*drawn, plan, what);
+    ++planned;
+  }
+  EXPECT_GE(planned, trials / 2);
+}
+
 TEST(Repair, AnyAnglePathsAreShorterOnTheWarehouse) {
   const GridMap map = loadMovingAiMap(testing::scenarioDir() / "warehouse-70x46.map");
   const Scenario s = generateWellFormed(map, "w", 100, 4, Layout::kRandom);
