@@ -291,7 +291,7 @@ TEST(Repair, AnyAnglePathsPassOtherEndpointsTouching) {
   EXPECT_FALSE(discLineOfSightAmongDiscs(map, {0, 0}, {5, 2}, r, nearer, r));
 }
 
-// The authors' Theta* (AA-Repair's `search=authors-theta`) queues a cell under the f of the
+// The authors' Theta* (AA-Repair's `search=authors`) queues a cell under the f of the
 // cardinal step even when it takes its parent's parent: here that finds (3,8)-(4,6)-(6,2)-(7,1),
 // 8.122 long, although (3,8) sees (7,1) directly (8.062). The expected path is the one an
 // independent re-implementation of their findPath (per-row open lists, findMin, addOpen,
@@ -306,7 +306,7 @@ TEST(Repair, AuthorsThetaQueuesUnderTheCardinalStepsF) {
   const double r = kDefaultRadius;
   GridSearch search(map);
   const std::vector<Cell> path =
-      search.thetaStar({3, 8}, {7, 1}, r, &endpoint, r, AnyAngleRule::kAuthorsTheta);
+      search.thetaStar({3, 8}, {7, 1}, r, &endpoint, r, SearchRule::kAuthors);
   const std::vector<Cell> expected = {{3, 8}, {4, 6}, {6, 2}, {7, 1}};
   EXPECT_EQ(path, expected);
   EXPECT_TRUE(discLineOfSightAmongDiscs(map, {3, 8}, {7, 1}, r, endpoint, r, true));
@@ -340,7 +340,7 @@ TEST(Repair, AuthorsThetaPlansAreValid) {
     const std::optional<Scenario> drawn = randomInstance(rng, 5, 0.1, 10, 8);
     if (!drawn) continue;
     const std::string what = "trial " + std::to_string(trial);
-    const Plan plan = testing::runAlgo("aa-repair", *drawn, {{"search", "authors-theta"}}).plan;
+    const Plan plan = testing::runAlgo("aa-repair", *drawn, {{"search", "authors"}}).plan;
     ASSERT_TRUE(solved(plan)) << what;
     expectCollisionFree(*drawn, plan, what);
     ++planned;

@@ -8,19 +8,23 @@
 
 namespace wfsim {
 
-// How the any-angle search orders and prunes (both 4-connected, both exact for the disc against
-// walls); the order of the names is that of AA-Repair's `search` parameter.
-enum class AnyAngleRule {
-  // Lazy Theta* (Nash et al. 2010): f = g + h, ties towards the larger g, then the cell index; a
-  // path may pass a resting disc touching (within the planning tolerance).
-  kLazyTheta,
-  // Theta* as in the authors' AA-Repair (branch AA-Repair, aa_sipp.cpp): the line of sight from
-  // the parent's parent is checked when a cell is generated; a cell is queued under the f of the
-  // cardinal step, g(expanded cell) + 1 + h, even when it takes the parent's parent and so the
-  // shorter g; ties towards the larger g, then the higher row (y), then the first queued; a
-  // queued cell is replaced only by a g smaller by 1e-6 or more; resting discs block as
-  // discLineOfSightAmongDiscs(..., authorsTouch). It gives their paths exactly.
-  kAuthorsTheta,
+// Which rules the egocentric searches follow; the order of the names is that of the repair
+// planners' `search` parameter (wfsim, authors).
+enum class SearchRule {
+  // A*: f = g + h (Manhattan), ties towards the larger g, then the smaller distance from the
+  // straight start-goal line, then the cell index. Theta*: Lazy Theta* (Nash et al. 2010), f = g +
+  // h (Euclidean), ties towards the larger g, then the cell index; a path may pass a resting disc
+  // touching (within the planning tolerance).
+  kWfsim,
+  // As in the authors' code (PathPlanning/AA-SIPP-m, branch AA-Repair; their paths exactly), both
+  // with their open list's order: f, then the larger g, then the higher row (y), then the first
+  // queued. A* (sipp.cpp): Manhattan h; successors queued -y, -x, +x, +y. Theta* (aa_sipp.cpp):
+  // Euclidean h; successors +y, +x, -x, -y; the line of sight from the parent's parent is checked
+  // when a cell is generated, and a cell is queued under the f of the cardinal step, g(expanded
+  // cell) + 1 + h, even when it takes the parent's parent and so the shorter g; a queued cell is
+  // replaced only by a g smaller by 1e-6 or more; resting discs block as
+  // discLineOfSightAmongDiscs(..., authorsTouch).
+  kAuthors,
 };
 
 // Reusable single-agent searches on the grid: flat arrays by cell index, no allocation per call
@@ -30,15 +34,15 @@ class GridSearch {
   explicit GridSearch(const GridMap& map);
 
   // A* on the 4-connected grid with unit costs; the cells from start to goal, empty if none.
-  std::vector<Cell> aStar(Cell start, Cell goal, const std::vector<std::uint8_t>* extraBlocked);
+  std::vector<Cell> aStar(Cell start, Cell goal, const std::vector<std::uint8_t>* extraBlocked,
+                          SearchRule rule = SearchRule::kWfsim);
   // Theta* any-angle path between cell centres with exact disc line of sight. With
   // occupantRadius >= 0 the extraBlocked cells are not blocked squares but each holds a disc of
   // that radius at its centre (another agent resting at its start or goal): the path may not
   // enter such a cell, and its disc keeps clear of that one (touching allowed).
   std::vector<Cell> thetaStar(Cell start, Cell goal, double radius,
                               const std::vector<std::uint8_t>* extraBlocked,
-                              double occupantRadius = -1.0,
-                              AnyAngleRule rule = AnyAngleRule::kLazyTheta);
+                              double occupantRadius = -1.0, SearchRule rule = SearchRule::kWfsim);
 
  private:
   // One 16-byte record per cell, so that a visit touches one cache line, not four arrays.
@@ -67,23 +71,24 @@ class GridSearch {
       return a.cell < b.cell;
     }
   };
-  // The authors' Theta*: f, then the larger g, then the higher row, then the first queued.
-  struct ThetaEntry {
+  // The authors' searches: f, then the larger g, then the higher row, then the first queued.
+  struct AuthorsEntry {
     double f;
     double g;
     int cell;
     int row;
     std::uint32_t seq;
-    static bool before(const ThetaEntry& a, const ThetaEntry& b) {
+    static bool before(const AuthorsEntry& a, const AuthorsEntry& b) {
       if (a.f != b.f) return a.f < b.f;
       if (a.g != b.g) return a.g > b.g;
       if (a.row != b.row) return a.row > b.row;
       return a.seq < b.seq;
     }
   };
-  std::vector<Cell> authorsTheta(Cell start, Cell goal, double radius,
-                                 const std::vector<std::uint8_t>* extraBlocked,
-                                 double occupantRadius);
+  template <bool kAnyAngle>
+  std::vector<Cell> authorsSearch(Cell start, Cell goal, double radius,
+                                  const std::vector<std::uint8_t>* extraBlocked,
+                                  double occupantRadius);
   std::uint32_t nextRun();
   std::vector<Cell> pathTo(int t) const;
   template <bool kAnyAngle>
@@ -94,7 +99,7 @@ class GridSearch {
   std::vector<NodeState> node_;
   std::vector<CardinalEntry> cardinalOpen_;  // 4-ary heaps, kept between calls
   std::vector<AnyAngleEntry> anyAngleOpen_;
-  std::vector<ThetaEntry> thetaOpen_;
+  std::vector<AuthorsEntry> authorsOpen_;
   std::uint32_t run_ = 0;
 };
 

@@ -28,8 +28,7 @@ struct EgocentricPaths {
 // searches are independent, so `threads` run them side by side (agent i on thread i % threads),
 // each with its own search and mask: the paths are those of one thread.
 EgocentricPaths egocentricPaths(const Scenario& s, bool anyAngle, int threads,
-                                const Deadline& deadline,
-                                AnyAngleRule rule = AnyAngleRule::kLazyTheta) {
+                                const Deadline& deadline, SearchRule rule = SearchRule::kWfsim) {
   const std::size_t n = s.agents.size();
   std::vector<std::vector<Cell>> paths(n);
   std::vector<std::uint8_t> searched(n, 0);
@@ -45,7 +44,7 @@ EgocentricPaths egocentricPaths(const Scenario& s, bool anyAngle, int threads,
       mask[s.map.index(a.start)] = 0;
       mask[s.map.index(a.goal)] = 0;
       paths[i] = anyAngle ? search.thetaStar(a.start, a.goal, a.radius, &mask, occupantRadius, rule)
-                          : search.aStar(a.start, a.goal, &mask);
+                          : search.aStar(a.start, a.goal, &mask, rule);
       mask[s.map.index(a.start)] = 1;
       mask[s.map.index(a.goal)] = 1;
       searched[i] = 1;
@@ -344,12 +343,12 @@ class RepairPlanner : public Planner {
         realParam("fallback", 0, 0, 1e9,
                   "K > 0: an agent arriving later than K times its path's travel time is "
                   "planned by SIPP instead if that arrives earlier (not in the paper; 0 off)")};
-    if (anyAngle_) {
-      specs.push_back(choiceParam("search", {"lazy-theta", "authors-theta"}, 0,
-                                  "Egocentric any-angle search: Lazy Theta*, or Theta* with the "
-                                  "queue, tie and line-of-sight rules of the authors' AA-Repair "
-                                  "(their paths exactly)"));
-    }
+    specs.push_back(choiceParam(
+        "search", {"wfsim", "authors"}, 0,
+        anyAngle_ ? "Egocentric search: Lazy Theta*, or Theta* with the queue, tie and "
+                    "line-of-sight rules of the authors' AA-Repair (their paths exactly)"
+                  : "Egocentric search: A* with ties towards the start-goal line, or with the "
+                    "queue and tie rules of the authors' C-Repair (their paths exactly)"));
     return specs;
   }
 
@@ -358,8 +357,7 @@ class RepairPlanner : public Planner {
     const std::vector<int> order =
         priorityOrder(scenario, params.choice<PriorityOrder>("order"), params.seed);
     const double delta = params.real("delta");
-    const AnyAngleRule rule =
-        anyAngle_ ? params.choice<AnyAngleRule>("search") : AnyAngleRule::kLazyTheta;
+    const SearchRule rule = params.choice<SearchRule>("search");
     const EgocentricPaths ego = egocentricPaths(
         scenario, anyAngle_, static_cast<int>(params.integer("threads")), deadline, rule);
     const double searchTime = deadline.elapsed();

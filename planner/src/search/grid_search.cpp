@@ -56,16 +56,19 @@ T heapPop(std::vector<T>& heap, Before before) {
 GridSearch::GridSearch(const GridMap& map) : map_(map), node_(map.cellCount()) {}
 
 std::vector<Cell> GridSearch::aStar(Cell start, Cell goal,
-                                    const std::vector<std::uint8_t>* extraBlocked) {
+                                    const std::vector<std::uint8_t>* extraBlocked,
+                                    SearchRule rule) {
+  if (rule == SearchRule::kAuthors)
+    return authorsSearch<false>(start, goal, -1.0, extraBlocked, -1.0);
   return search<false>(start, goal, -1.0, extraBlocked, -1.0);
 }
 
 std::vector<Cell> GridSearch::thetaStar(Cell start, Cell goal, double radius,
                                         const std::vector<std::uint8_t>* extraBlocked,
-                                        double occupantRadius, AnyAngleRule rule) {
-  if (radius < 0.0) return search<false>(start, goal, radius, extraBlocked, occupantRadius);
-  if (rule == AnyAngleRule::kAuthorsTheta)
-    return authorsTheta(start, goal, radius, extraBlocked, occupantRadius);
+                                        double occupantRadius, SearchRule rule) {
+  if (radius < 0.0) return aStar(start, goal, extraBlocked, rule);
+  if (rule == SearchRule::kAuthors)
+    return authorsSearch<true>(start, goal, radius, extraBlocked, occupantRadius);
   return search<true>(start, goal, radius, extraBlocked, occupantRadius);
 }
 
@@ -87,12 +90,14 @@ std::vector<Cell> GridSearch::pathTo(int t) const {
   return path;
 }
 
-// Theta* with the authors' rules (AnyAngleRule::kAuthorsTheta). A cell's g only ever drops, by at
-// least 1e-6 (theirs keeps the queued cell otherwise), so a popped entry is live when its g is the
-// cell's; the keys are distinct (seq), so the pops come in one order from any heap.
-std::vector<Cell> GridSearch::authorsTheta(Cell start, Cell goal, double radius,
-                                           const std::vector<std::uint8_t>* extraBlocked,
-                                           double occupantRadius) {
+// A* (kAnyAngle false) or Theta* with the authors' rules (SearchRule::kAuthors). A cell's g only
+// ever drops, by at least 1e-6 (theirs keeps the queued cell otherwise), so a popped entry is live
+// when its g is the cell's; the keys are distinct (seq), so the pops come in one order from any
+// heap.
+template <bool kAnyAngle>
+std::vector<Cell> GridSearch::authorsSearch(Cell start, Cell goal, double radius,
+                                            const std::vector<std::uint8_t>* extraBlocked,
+                                            double occupantRadius) {
   const std::uint32_t touched = nextRun(), closed = touched | 1u;
   const int width = map_.width(), height = map_.height();
   if (map_.blocked(start) || map_.blocked(goal)) return {};
@@ -100,7 +105,7 @@ std::vector<Cell> GridSearch::authorsTheta(Cell start, Cell goal, double radius,
   const std::uint8_t* blockedMask = map_.blockedMask().data();
   const std::uint8_t* extra = extraBlocked ? extraBlocked->data() : nullptr;
   const bool discs = extraBlocked && occupantRadius >= 0.0;
-  auto sight = [&](const Vec2& a, const Vec2& b) {
+  [[maybe_unused]] auto sight = [&](const Vec2& a, const Vec2& b) {
     return discs ? discLineOfSightAmongDiscs(map_, a, b, radius, *extraBlocked, occupantRadius,
                                              /*authorsTouch=*/true)
                  : discLineOfSight(map_, a, b, radius, extraBlocked);
@@ -116,29 +121,39 @@ std::vector<Cell> GridSearch::authorsTheta(Cell start, Cell goal, double radius,
     return n;
   };
   const Vec2 goalP = centerOf(goal);
-  std::vector<ThetaEntry>& open = thetaOpen_;
+  auto h = [&](Cell c) {
+    if constexpr (kAnyAngle) {
+      return (centerOf(c) - goalP).norm();
+    } else {
+      return static_cast<double>(std::abs(c.x - goal.x) + std::abs(c.y - goal.y));
+    }
+  };
+  std::vector<AuthorsEntry>& open = authorsOpen_;
   open.clear();
   std::uint32_t seq = 0;
-  const auto before = [](const ThetaEntry& x, const ThetaEntry& y) {
-    return ThetaEntry::before(x, y);
+  const auto before = [](const AuthorsEntry& x, const AuthorsEntry& y) {
+    return AuthorsEntry::before(x, y);
   };
   touch(s);
   node[s].g = 0.0;
   node[s].parent = s;
-  heapPush(open, ThetaEntry{(centerOf(start) - goalP).norm(), 0.0, s, start.y, seq++}, before);
-  // The successors in the order the authors' search queues them: +y, +x, -x, -y.
-  constexpr int kStep[4][2] = {{0, 1}, {1, 0}, {-1, 0}, {0, -1}};
+  heapPush(open, AuthorsEntry{h(start), 0.0, s, start.y, seq++}, before);
+  // The successors in the order the authors' searches queue them: Theta* +y, +x, -x, -y; A*
+  // -y, -x, +x, +y.
+  constexpr int kThetaStep[4][2] = {{0, 1}, {1, 0}, {-1, 0}, {0, -1}};
+  constexpr int kAStarStep[4][2] = {{0, -1}, {-1, 0}, {1, 0}, {0, 1}};
+  const auto& kStep = kAnyAngle ? kThetaStep : kAStarStep;
   while (!open.empty()) {
-    const ThetaEntry e = heapPop(open, before);
+    const AuthorsEntry e = heapPop(open, before);
     NodeState& cur = node[e.cell];
     if (cur.mark == closed || e.g != cur.g) continue;
     cur.mark = closed;
     if (e.cell == t) break;
     const Cell c = map_.cellAt(e.cell);
-    const int par = cur.parent;
-    const bool hasParent = par != e.cell;
-    const Vec2 parP = centerOf(map_.cellAt(par));
-    const double parG = node[par].g;
+    [[maybe_unused]] const int par = cur.parent;
+    [[maybe_unused]] const bool hasParent = par != e.cell;
+    [[maybe_unused]] const Vec2 parP = centerOf(map_.cellAt(par));
+    [[maybe_unused]] const double parG = node[par].g;
     for (const auto& step : kStep) {
       const Cell nb{c.x + step[0], c.y + step[1]};
       if (static_cast<unsigned>(nb.x) >= static_cast<unsigned>(width) ||
@@ -148,19 +163,21 @@ std::vector<Cell> GridSearch::authorsTheta(Cell start, Cell goal, double radius,
       if (blockedMask[ni] || (extra && extra[ni] && ni != t && ni != s)) continue;
       NodeState& next = touch(ni);
       if (next.mark == closed) continue;
-      const Vec2 nbP = centerOf(nb);
       double g = cur.g + 1.0;
       // Queued under the cardinal step's f even when the parent's parent is taken.
-      const double f = g + (nbP - goalP).norm();
+      const double f = g + h(nb);
       int from = e.cell;
-      if (hasParent && par != ni && sight(parP, nbP)) {
-        g = parG + (parP - nbP).norm();
-        from = par;
+      if constexpr (kAnyAngle) {
+        const Vec2 nbP = centerOf(nb);
+        if (hasParent && par != ni && sight(parP, nbP)) {
+          g = parG + (parP - nbP).norm();
+          from = par;
+        }
       }
       if (next.g - g < 1e-6) continue;
       next.g = g;
       next.parent = from;
-      heapPush(open, ThetaEntry{f, g, ni, nb.y, seq++}, before);
+      heapPush(open, AuthorsEntry{f, g, ni, nb.y, seq++}, before);
     }
   }
   if (node[t].mark != closed) return {};
