@@ -313,6 +313,22 @@ TEST(Repair, AuthorsThetaQueuesUnderTheCardinalStepsF) {
   EXPECT_GT(pathLength(path), (centerOf({7, 1}) - centerOf({3, 8})).norm() + 0.05);
 }
 
+// The authors' C-Repair A* (`search=authors`): Manhattan h, so every cell of the bounding box has
+// the same f; ties go to the larger g, then to the higher row, so its paths are L-shaped through
+// the box's corner in the higher row (not staircases, as wfsim's ties towards the start-goal line
+// give).
+TEST(Repair, AuthorsAStarTakesTheLThroughTheHigherRow) {
+  const GridMap map(5, 4);
+  GridSearch search(map);
+  const std::vector<Cell> up = search.aStar({0, 0}, {3, 2}, nullptr, SearchRule::kAuthors);
+  const std::vector<Cell> upExpected = {{0, 0}, {0, 1}, {0, 2}, {1, 2}, {2, 2}, {3, 2}};
+  EXPECT_EQ(up, upExpected);
+  const std::vector<Cell> down = search.aStar({0, 2}, {3, 0}, nullptr, SearchRule::kAuthors);
+  const std::vector<Cell> downExpected = {{0, 2}, {1, 2}, {2, 2}, {3, 2}, {3, 1}, {3, 0}};
+  EXPECT_EQ(down, downExpected);
+  EXPECT_NE(search.aStar({0, 0}, {3, 2}, nullptr), upExpected);
+}
+
 // Exactly touching (a 45-degree segment passing the centre of a diagonal neighbour's cell at
 // 1/sqrt(2) = 2r) the authors' test |cross| / length < 2 (sqrt(2.0) / 4.0) is decided by rounding:
 // blocked for the diagonals of length 1, 2, 4 and 5 cells, not for 3, 6 and 7. Without
