@@ -51,6 +51,15 @@ class GridSearch {
     int parent = -1;
     std::uint32_t mark = 0;  // (run << 1) | closed: the record belongs to the search `run`
   };
+  // The record, fresh (g infinite, no parent) unless it belongs to the search marked `touched`.
+  static NodeState& touchNode(NodeState& n, std::uint32_t touched) {
+    if ((n.mark & ~1u) != touched) {
+      n.mark = touched;
+      n.g = kInfinity;
+      n.parent = -1;
+    }
+    return n;
+  }
   // The open lists' entries, ordered by `before`. A*'s keys are integers: f, then the deeper g,
   // then the distance from the straight start-goal line (times its length), then the cell, packed
   // into two words. Theta*'s: f, then the deeper g, then the cell.

@@ -111,15 +111,7 @@ std::vector<Cell> GridSearch::authorsSearch(Cell start, Cell goal, double radius
                  : discLineOfSight(map_, a, b, radius, extraBlocked);
   };
   NodeState* node = node_.data();
-  auto touch = [&](int i) -> NodeState& {
-    NodeState& n = node[i];
-    if ((n.mark & ~1u) != touched) {
-      n.mark = touched;
-      n.g = kInfinity;
-      n.parent = -1;
-    }
-    return n;
-  };
+  auto touch = [&](int i) -> NodeState& { return touchNode(node[i], touched); };
   const Vec2 goalP = centerOf(goal);
   auto h = [&](Cell c) {
     if constexpr (kAnyAngle) {
@@ -214,15 +206,7 @@ std::vector<Cell> GridSearch::search(Cell start, Cell goal, double radius,
     return !blockedMask[ni] && !(extra && extra[ni] && ni != t && ni != s);
   };
   NodeState* node = node_.data();
-  auto touch = [&](int i) -> NodeState& {
-    NodeState& n = node[i];
-    if ((n.mark & ~1u) != touched) {
-      n.mark = touched;
-      n.g = kInfinity;
-      n.parent = -1;
-    }
-    return n;
-  };
+  auto touch = [&](int i) -> NodeState& { return touchNode(node[i], touched); };
   const Vec2 goalP = centerOf(goal);
   using Entry = std::conditional_t<kAnyAngle, AnyAngleEntry, CardinalEntry>;
   std::vector<Entry>& open = [this]() -> std::vector<Entry>& {
