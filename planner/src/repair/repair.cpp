@@ -336,20 +336,19 @@ class RepairPlanner : public Planner {
   explicit RepairPlanner(bool anyAngle) : anyAngle_(anyAngle) {}
   std::string name() const override { return anyAngle_ ? "aa-repair" : "c-repair"; }
   std::vector<ParamSpec> parameters() const override {
-    std::vector<ParamSpec> specs = {
-        realParam("delta", 0.1, 0.0, kInfinity, "Wait increment (seconds)", true), orderParam(),
-        integerParam("threads", 1, 1, 64,
-                     "Threads for the egocentric searches (the plan is the same for any)"),
-        realParam("fallback", 0, 0, 1e9,
-                  "K > 0: an agent arriving later than K times its path's travel time is "
-                  "planned by SIPP instead if that arrives earlier (not in the paper; 0 off)")};
-    specs.push_back(choiceParam(
-        "search", {"wfsim", "authors"}, 0,
-        anyAngle_ ? "Egocentric search: Lazy Theta*, or Theta* with the queue, tie and "
-                    "line-of-sight rules of the authors' AA-Repair (their paths exactly)"
-                  : "Egocentric search: A* with ties towards the start-goal line, or with the "
-                    "queue and tie rules of the authors' C-Repair (their paths exactly)"));
-    return specs;
+    return {realParam("delta", 0.1, 0.0, kInfinity, "Wait increment (seconds)", true), orderParam(),
+            integerParam("threads", 1, 1, 64,
+                         "Threads for the egocentric searches (the plan is the same for any)"),
+            realParam("fallback", 0, 0, 1e9,
+                      "K > 0: an agent arriving later than K times its path's travel time is "
+                      "planned by SIPP instead if that arrives earlier (not in the paper; 0 off)"),
+            choiceParam("search", {"wfsim", "authors"}, 0,
+                        anyAngle_ ? "Egocentric search: Lazy Theta*, or Theta* with the queue, tie "
+                                    "and line-of-sight rules of the authors' AA-Repair (their "
+                                    "paths exactly)"
+                                  : "Egocentric search: A* with ties towards the start-goal line, "
+                                    "or with the queue and tie rules of the authors' C-Repair "
+                                    "(their paths exactly)")};
   }
 
   PlannerResult solve(const Scenario& scenario, const ParamValues& params,
