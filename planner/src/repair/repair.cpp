@@ -28,7 +28,7 @@ struct EgocentricPaths {
 // searches are independent, so `threads` run them side by side (agent i on thread i % threads),
 // each with its own search and mask: the paths are those of one thread.
 EgocentricPaths egocentricPaths(const Scenario& s, bool anyAngle, int threads,
-                                const Deadline& deadline) {
+                                const Deadline& deadline, SearchRule rule = SearchRule::kWfsim) {
   const std::size_t n = s.agents.size();
   std::vector<std::vector<Cell>> paths(n);
   std::vector<std::uint8_t> searched(n, 0);
@@ -43,8 +43,8 @@ EgocentricPaths egocentricPaths(const Scenario& s, bool anyAngle, int threads,
       const Agent& a = s.agents[i];
       mask[s.map.index(a.start)] = 0;
       mask[s.map.index(a.goal)] = 0;
-      paths[i] = anyAngle ? search.thetaStar(a.start, a.goal, a.radius, &mask, occupantRadius)
-                          : search.aStar(a.start, a.goal, &mask);
+      paths[i] = anyAngle ? search.thetaStar(a.start, a.goal, a.radius, &mask, occupantRadius, rule)
+                          : search.aStar(a.start, a.goal, &mask, rule);
       mask[s.map.index(a.start)] = 1;
       mask[s.map.index(a.goal)] = 1;
       searched[i] = 1;
@@ -344,7 +344,14 @@ class RepairPlanner : public Planner {
                          "Threads for the egocentric searches (the plan is the same for any)"),
             realParam("fallback", 0, 0, 1e9,
                       "K > 0: an agent arriving later than K times its path's travel time is "
-                      "planned by SIPP instead if that arrives earlier (not in the paper; 0 off)")};
+                      "planned by SIPP instead if that arrives earlier (not in the paper; 0 off)"),
+            choiceParam("search", {"wfsim", "authors"}, 0,
+                        anyAngle_ ? "Egocentric search: Lazy Theta*, or Theta* with the queue, tie "
+                                    "and line-of-sight rules of the authors' AA-Repair (their "
+                                    "paths exactly)"
+                                  : "Egocentric search: A* with ties towards the start-goal line, "
+                                    "or with the queue and tie rules of the authors' C-Repair "
+                                    "(their paths exactly)")};
   }
 
   PlannerResult solve(const Scenario& scenario, const ParamValues& params,
@@ -352,8 +359,9 @@ class RepairPlanner : public Planner {
     const std::vector<int> order =
         priorityOrder(scenario, params.choice<PriorityOrder>("order"), params.seed);
     const double delta = params.real("delta");
-    const EgocentricPaths ego =
-        egocentricPaths(scenario, anyAngle_, static_cast<int>(params.integer("threads")), deadline);
+    const SearchRule rule = params.choice<SearchRule>("search");
+    const EgocentricPaths ego = egocentricPaths(
+        scenario, anyAngle_, static_cast<int>(params.integer("threads")), deadline, rule);
     const double searchTime = deadline.elapsed();
     if (!ego.failure.empty()) {
       return failure(deadline.passed() ? StatusKind::kTimeLimit : StatusKind::kFailed, ego.failure);
