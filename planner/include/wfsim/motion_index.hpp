@@ -187,6 +187,7 @@ class MoveQueries {
   template <class F>
   bool forEachKept(double t0, double t1, F&& f);
   Interval forbidden(int id);
+  std::size_t slotOf(std::uint64_t key) const;  // in cache_
 
   struct MoveKey {
     double ax, ay, bx, by, duration, r;

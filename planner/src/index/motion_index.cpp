@@ -280,6 +280,14 @@ std::optional<double> MoveQueries::earliestDeparture(double earliest, double lat
                            });
 }
 
+std::size_t MoveQueries::slotOf(std::uint64_t key) const {
+  // Linear probing from the key's hash: its slot, or the empty one where it would go.
+  const std::size_t mask = cache_.size() - 1;
+  std::size_t i = (key * 0x9E3779B97F4A7C15ull) >> 32 & mask;
+  while (cache_[i].key != 0 && cache_[i].key != key) i = (i + 1) & mask;
+  return i;
+}
+
 Interval MoveQueries::forbidden(int id) {
   if (2 * (cached_ + 1) > cache_.size()) {
     // Grow (and rehash) the table at half load.
@@ -288,9 +296,7 @@ Interval MoveQueries::forbidden(int id) {
     cached_ = 0;
     for (const Cached& c : old) {
       if (c.key == 0) continue;
-      std::size_t i = (c.key * 0x9E3779B97F4A7C15ull) >> 32 & (cache_.size() - 1);
-      while (cache_[i].key != 0) i = (i + 1) & (cache_.size() - 1);
-      cache_[i] = c;
+      cache_[slotOf(c.key)] = c;
       ++cached_;
     }
   }
@@ -302,11 +308,8 @@ Interval MoveQueries::forbidden(int id) {
   }
   const std::uint64_t key =
       (static_cast<std::uint64_t>(move_) << 32 | static_cast<std::uint32_t>(id)) + 1;
-  std::size_t i = (key * 0x9E3779B97F4A7C15ull) >> 32 & (cache_.size() - 1);
-  while (cache_[i].key != 0) {
-    if (cache_[i].key == key) return cache_[i].iv;
-    i = (i + 1) & (cache_.size() - 1);
-  }
+  const std::size_t i = slotOf(key);
+  if (cache_[i].key == key) return cache_[i].iv;
   const MotionIndex::Entry& e = index_.entries()[id];
   cache_[i] = {key, forbiddenDepartures(a_, b_, duration_, r_, e.motion, e.radius)};
   ++cached_;
