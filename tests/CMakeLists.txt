@@ -52,3 +52,14 @@ endif()
 if(NOT WFSIM_SANITIZE)
   wfsim_suite(view wfsim_render wfsim_sim wfsim_planner)
 endif()
+# The documents: every command the README shows runs and prints the figures its comments quote,
+# and every generated table of the results documents equals what its CSV gives now.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME Docs.ReadmeCommandsRunAndPrintWhatTheyQuote
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_commands.py
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(Docs.ReadmeCommandsRunAndPrintWhatTheyQuote PROPERTIES TIMEOUT 900)
+  add_test(NAME Docs.GeneratedTablesMatchTheirCsvs
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/docs --check)
+endif()
