@@ -291,7 +291,9 @@ Evaluation runPlanner(Planner& planner, const Scenario& scenario, const ParamVal
       result.status = {StatusKind::kTimeLimit, "finished after the time limit"};
     }
   }
-  Evaluation ev{std::move(result.status), std::move(result.plan), runtime, lowerBounds(scenario)};
+  Evaluation ev{std::move(result.status), std::move(result.plan), runtime, lowerBounds(scenario),
+                std::nullopt};
+  if (planner.anyAngle()) ev.anyAngleBounds = anyAngleLowerBounds(scenario);
   if (!ev.status.solved()) ev.plan.schedule.clear();
   Statistics stats;
   stats.set("status", std::string(statusName(ev.status.kind)));
@@ -312,7 +314,7 @@ Evaluation runPlanner(Planner& planner, const Scenario& scenario, const ParamVal
   }
   ev.plan.stats = std::move(stats);
   fillCommonStatistics(ev.plan, scenario, planner.name(), ev.status.solved(), runtime,
-                       &ev.lowerBounds);
+                       &ev.lowerBounds, ev.anyAngleBounds ? &*ev.anyAngleBounds : nullptr);
   return ev;
 }
 

@@ -59,6 +59,19 @@ TEST_P(Conformance, RandomWellFormedInstancesGiveValidPlans) {
     EXPECT_DOUBLE_EQ(run.plan.stats.number("flowtime"), flowtimeOf(run.plan));
     EXPECT_DOUBLE_EQ(run.plan.stats.number("lb_flowtime"), run.lowerBounds.flowtime);
     EXPECT_EQ(run.plan.stats.number("runtime"), run.runtime);
+    // No plan beats the shortest any-angle paths, and an any-angle planner is measured by them.
+    const LowerBounds anyAngle = anyAngleLowerBounds(s);
+    EXPECT_GE(flowtimeOf(run.plan), anyAngle.flowtime - 1e-9);
+    EXPECT_GE(makespanOf(run.plan), anyAngle.makespan - 1e-9);
+    EXPECT_LE(anyAngle.flowtime, run.lowerBounds.flowtime + 1e-9);
+    EXPECT_EQ(run.anyAngleBounds.has_value(), makePlanner(GetParam())->anyAngle());
+    if (run.anyAngleBounds) {
+      EXPECT_DOUBLE_EQ(run.plan.stats.number("lb_flowtime_any_angle"), anyAngle.flowtime);
+      EXPECT_DOUBLE_EQ(run.plan.stats.number("flowtime_ratio_any_angle"),
+                       flowtimeOf(run.plan) / anyAngle.flowtime);
+    } else {
+      EXPECT_EQ(run.plan.stats.find("lb_flowtime_any_angle"), nullptr);
+    }
     ++planned;
   }
   EXPECT_GE(planned, instances / 2);

@@ -125,10 +125,15 @@ void addDemoCommand(CLI::App& app, Registry& registry) {
     Plan& plan = run.plan;
     plan.source = {scenarioPath, static_cast<int>(s.agents.size())};
     writePlanFile(dir / "plan.yaml", plan);
+    // Measured against the bound of the planner's own motion model: any-angle plans beat the
+    // 4-connected one.
+    const std::string model = run.anyAngleBounds ? "_any_angle" : "";
     std::cout << "plan:     " << opt->algo << ", " << s.agents.size() << " agents in "
-              << run.runtime * 1e3 << " ms, flowtime " << plan.stats.number("flowtime_ratio")
-              << "x and makespan " << plan.stats.number("makespan_ratio")
-              << "x the lower bounds -> " << (dir / "plan.yaml").string() << "\n";
+              << run.runtime * 1e3 << " ms, flowtime "
+              << plan.stats.number("flowtime_ratio" + model) << "x and makespan "
+              << plan.stats.number("makespan_ratio" + model) << "x the "
+              << (run.anyAngleBounds ? "any-angle" : "4-connected") << " lower bounds -> "
+              << (dir / "plan.yaml").string() << "\n";
 
     render::RenderOptions video;
     video.progress = stderrIsTerminal();

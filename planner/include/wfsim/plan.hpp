@@ -51,10 +51,13 @@ double makespanOf(const Plan& plan);
 
 // Fills the statistics every plan carries: algorithm, solved, runtime, flowtime, makespan, the
 // lower bounds and the normalised figures.
-// `lowerBounds` (may be null: computed here) are the scenario's.
+// `lowerBounds` (may be null: computed here) are the scenario's; `anyAngle`, when given, adds the
+// any-angle bounds and the figures over them (`lb_flowtime_any_angle`, `flowtime_ratio_any_angle`,
+// and the same for the makespan).
 void fillCommonStatistics(Plan& plan, const Scenario& scenario, const std::string& algorithm,
                           bool solved, double runtimeSeconds,
-                          const LowerBounds* lowerBounds = nullptr);
+                          const LowerBounds* lowerBounds = nullptr,
+                          const LowerBounds* anyAngle = nullptr);
 
 void writePlanYaml(std::ostream& out, const Plan& plan);
 // Writes to a temporary file beside `path` and renames it, so no half-written plan is left.

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -113,6 +114,9 @@ class Planner {
   // The largest agent radius the planner's model keeps collision-free; the driver returns
   // kNotApplicable above it.
   virtual double maxRadius() const { return 0.5; }
+  // Whether its paths take any angle: then its plans are also measured against the any-angle
+  // lower bounds, the bound of its own motion model (a 4-connected bound they may beat).
+  virtual bool anyAngle() const { return false; }
   virtual std::vector<ParamSpec> parameters() const { return {}; }
   // Checks `deadline` often enough to stop soon after it passes (kTimeLimit).
   virtual PlannerResult solve(const Scenario& scenario, const ParamValues& params,
@@ -134,11 +138,13 @@ struct Evaluation {
   Plan plan;             // schedule empty unless solved
   double runtime = 0.0;  // seconds in solve()
   LowerBounds lowerBounds;
+  std::optional<LowerBounds> anyAngleBounds;  // for an any-angle planner
 };
 
 // The evaluation driver: checks the radii, runs solve() under a deadline of `timeLimit` seconds
-// and fills the common statistics (status, runtime, flowtime, makespan, lower bounds, the
-// parameters). A run that ends after the limit is kTimeLimit whatever the planner said.
+// and fills the common statistics (status, runtime, flowtime, makespan, lower bounds, for an
+// any-angle planner the any-angle ones too, the parameters). A run that ends after the limit is
+// kTimeLimit whatever the planner said.
 Evaluation runPlanner(Planner& planner, const Scenario& scenario, const ParamValues& params,
                       double timeLimit = kInfinity);
 // The same with the named planner at its default parameters.

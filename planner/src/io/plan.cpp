@@ -57,7 +57,8 @@ double makespanOf(const Plan& plan) {
 }
 
 void fillCommonStatistics(Plan& plan, const Scenario& scenario, const std::string& algorithm,
-                          bool solved, double runtimeSeconds, const LowerBounds* known) {
+                          bool solved, double runtimeSeconds, const LowerBounds* known,
+                          const LowerBounds* anyAngle) {
   const LowerBounds lb = known ? *known : lowerBounds(scenario);
   Statistics stats;
   stats.set("algorithm", algorithm);
@@ -68,10 +69,14 @@ void fillCommonStatistics(Plan& plan, const Scenario& scenario, const std::strin
   const double makespan = solved ? makespanOf(plan) : 0.0;
   stats.set("flowtime", flowtime);
   stats.set("makespan", makespan);
-  stats.set("lb_flowtime", lb.flowtime);
-  stats.set("lb_makespan", lb.makespan);
-  stats.set("flowtime_ratio", lb.flowtime > 0.0 ? flowtime / lb.flowtime : 1.0);
-  stats.set("makespan_ratio", lb.makespan > 0.0 ? makespan / lb.makespan : 1.0);
+  auto bounds = [&](const LowerBounds& b, const std::string& suffix) {
+    stats.set("lb_flowtime" + suffix, b.flowtime);
+    stats.set("lb_makespan" + suffix, b.makespan);
+    stats.set("flowtime_ratio" + suffix, b.flowtime > 0.0 ? flowtime / b.flowtime : 1.0);
+    stats.set("makespan_ratio" + suffix, b.makespan > 0.0 ? makespan / b.makespan : 1.0);
+  };
+  bounds(lb, "");
+  if (anyAngle) bounds(*anyAngle, "_any_angle");
   // Keep whatever the planner recorded beyond the common figures.
   for (const auto& [key, value] : plan.stats.items()) {
     if (!stats.find(key)) stats.set(key, value);

@@ -338,6 +338,7 @@ class RepairPlanner : public Planner {
  public:
   explicit RepairPlanner(bool anyAngle) : anyAngle_(anyAngle) {}
   std::string name() const override { return anyAngle_ ? "aa-repair" : "c-repair"; }
+  bool anyAngle() const override { return anyAngle_; }
   std::vector<ParamSpec> parameters() const override {
     return {realParam("delta", 0.1, 0.0, kInfinity, "Wait increment (seconds)", true), orderParam(),
             integerParam("threads", 1, 1, 64,

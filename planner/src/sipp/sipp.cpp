@@ -36,6 +36,7 @@ class SippPlanner : public Planner {
  public:
   explicit SippPlanner(bool anyAngle) : anyAngle_(anyAngle) {}
   std::string name() const override { return anyAngle_ ? "aa-sipp" : "c-sipp"; }
+  bool anyAngle() const override { return anyAngle_; }
   std::vector<ParamSpec> parameters() const override {
     return {orderParam(), choiceParam("reschedule", {"none", "rule-based", "random"}, 0,
                                       "Re-prioritisation when an agent finds no trajectory")};
