@@ -5,8 +5,10 @@
 #include "io/schedule_lines.hpp"
 #include "test_util.hpp"
 #include "wfsim/errors.hpp"
+#include "wfsim/lower_bounds.hpp"
 #include "wfsim/rng.hpp"
 #include "wfsim/scenario.hpp"
+#include "wfsim/wfi.hpp"
 
 namespace wfsim {
 namespace {
@@ -85,6 +87,39 @@ TEST(Scenario, MovingAiScenTakesTheFirstRows) {
   ASSERT_EQ(s.agents.size(), 2u);
   EXPECT_EQ(s.agents[1].start, (Cell{2, 0}));
   EXPECT_THROW(loadScenario(dir / "s.scen", 4), InputError);
+}
+
+// A generated instance written as a .scen reads back with the same endpoints, and its rows carry
+// the 4-connected distances; what a .scen cannot hold is refused.
+TEST(Scenario, WrittenScenReadsBackTheSameInstance) {
+  testing::TempDir dir;
+  const GridMap map = loadMovingAiMap(scenarioDir() / "warehouse-70x46.map");
+  const Scenario s = generateWellFormed(map, "w.map", 30, 7, Layout::kRandom);
+  std::ostringstream text;
+  writeMovingAiScen(text, s, "w.map", "s.scen");
+  const Scenario back = parseMovingAiScen(text.str(), "s.scen", 0, [&](const std::string& column) {
+    EXPECT_EQ(column, "w.map");
+    return map;
+  });
+  ASSERT_EQ(back.agents.size(), s.agents.size());
+  GridDistance distance(map);
+  std::istringstream rows(text.str());
+  std::string line;
+  std::getline(rows, line);
+  EXPECT_EQ(line, "version 1");
+  for (std::size_t i = 0; i < s.agents.size(); ++i) {
+    EXPECT_EQ(back.agents[i].start, s.agents[i].start);
+    EXPECT_EQ(back.agents[i].goal, s.agents[i].goal);
+    ASSERT_TRUE(std::getline(rows, line));
+    const int d = distance(s.agents[i].start, s.agents[i].goal);
+    EXPECT_EQ(line.substr(line.rfind('\t') + 1), std::to_string(d));
+    EXPECT_EQ(line.substr(0, line.find('\t')), std::to_string(d / 4));
+  }
+  Scenario odd = s;
+  odd.agents[3].radius = 0.3;
+  std::ostringstream ignored;
+  EXPECT_THROW(writeMovingAiScen(ignored, odd, "w.map", "s.scen"), InputError);
+  EXPECT_THROW(writeMovingAiScen(ignored, s, "w\tmap", "s.scen"), InputError);
 }
 
 // What parseScenarioYaml makes of a text, or its message (numbers exact).

@@ -31,7 +31,9 @@ void addGenerateCommand(CLI::App& app, Registry& registry) {
                   "random, or warehouse (starts at the margins, goals beside shelves)")
       ->check(CLI::IsMember({"random", "warehouse"}))
       ->capture_default_str();
-  sub->add_option("-o,--output", opt->output, "Scenario YAML to write (default: standard output)");
+  sub->add_option("-o,--output", opt->output,
+                  "Scenario to write: YAML, or a MovingAI .scen when it ends in .scen (its map "
+                  "column names the map relative to it) (default: YAML to standard output)");
   sub->add_option("--tasks", opt->tasks,
                   "Lifelong: this many pickup-and-delivery tasks (task endpoints beside the "
                   "shelves, parking endpoints at the margins, robots starting on them)")
@@ -58,6 +60,11 @@ void addGenerateCommand(CLI::App& app, Registry& registry) {
                                                      opt->layout == "warehouse" ? Layout::kWarehouse
                                                                                 : Layout::kRandom);
     std::ostringstream text;
+    if (std::filesystem::path(opt->output).extension() == ".scen") {
+      writeMovingAiScen(text, s, mapRef.generic_string(), opt->output);
+      writeFileAtomically(opt->output, text.str());
+      return kExitOk;
+    }
     text << "# wfsim generate --map " << opt->map << " --agents " << opt->agents << " --seed "
          << opt->seed;
     if (lifelong) {

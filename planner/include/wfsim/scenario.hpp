@@ -58,6 +58,13 @@ Scenario loadMovingAiScen(const std::filesystem::path& path, int agentLimit,
 Scenario parseMovingAiScen(const std::string& text, const std::string& file, int agentLimit,
                            const std::function<GridMap(const std::string&)>& loadMap);
 
+// Writes a MovingAI .scen of a one-shot scenario: `version 1`, then a row per agent (bucket, the
+// map column `mapColumn`, width, height, start, goal, and its 4-connected shortest-path length, the
+// bucket being that length over 4). Throws InputError naming `where` for a lifelong scenario,
+// radii or speeds other than the defaults, or a goal that cannot be reached: a .scen holds none.
+void writeMovingAiScen(std::ostream& out, const Scenario& scenario, const std::string& mapColumn,
+                       const std::string& where);
+
 // Rejects starts or goals out of bounds or blocked, duplicates, and endpoints closer than the sum
 // of the two radii. `where` prefixes each message.
 void checkScenario(const Scenario& scenario, const std::string& where);

@@ -12,6 +12,7 @@
 #include "io/schedule_lines.hpp"
 #include "io/yaml_util.hpp"
 #include "wfsim/errors.hpp"
+#include "wfsim/lower_bounds.hpp"
 
 namespace wfsim {
 
@@ -285,6 +286,29 @@ Scenario loadMovingAiScen(const std::filesystem::path& path, int agentLimit,
     }
     return loadMovingAiMap(beside);
   });
+}
+
+void writeMovingAiScen(std::ostream& out, const Scenario& s, const std::string& mapColumn,
+                       const std::string& where) {
+  if (s.lifelong) throw InputError(where, "holds no tasks: write a lifelong scenario as YAML");
+  if (mapColumn.empty() || mapColumn.find_first_of("\t\n\r") != std::string::npos) {
+    throw InputError(where, "the map column must be a file name without tabs or line breaks");
+  }
+  GridDistance distance(s.map);
+  out << "version 1\n";
+  for (const Agent& a : s.agents) {
+    if (a.radius != kDefaultRadius || a.speed != kDefaultSpeed) {
+      throw InputError(
+          where, "agent '" + a.name + "' has its own radius or speed, which a .scen cannot hold");
+    }
+    const int length = distance(a.start, a.goal);
+    if (length < 0) {
+      throw InputError(where, "agent '" + a.name + "': its goal cannot be reached");
+    }
+    out << length / 4 << '\t' << mapColumn << '\t' << s.map.width() << '\t' << s.map.height()
+        << '\t' << a.start.x << '\t' << a.start.y << '\t' << a.goal.x << '\t' << a.goal.y << '\t'
+        << length << '\n';
+  }
 }
 
 Scenario loadScenario(const std::filesystem::path& path, int agentLimit,
