@@ -29,14 +29,16 @@ add_library(fuzz_readers STATIC
   ${root}/planner/src/io/sim_result.cpp
   ${root}/planner/src/model/trajectory.cpp
   ${root}/planner/src/analysis/lower_bounds.cpp
-  ${root}/planner/src/discrete/grid_graph.cpp)
+  ${root}/planner/src/discrete/grid_graph.cpp
+  ${root}/planner/src/discrete/unit_time.cpp
+  ${root}/planner/src/io/discrete_plan.cpp)
 # planner/src too: the plan target compares the schedule's line reader with yaml-cpp alone.
 target_include_directories(fuzz_readers PUBLIC ${root}/planner/include ${root}/planner/src)
 target_link_libraries(fuzz_readers PUBLIC Eigen3::Eigen yaml-cpp)
 target_compile_options(fuzz_readers PUBLIC ${sanitize} -fsanitize=fuzzer-no-link -O1 -gline-tables-only)
 target_link_options(fuzz_readers PUBLIC ${sanitize})
 
-foreach(target map scen scenario_yaml plan_yaml sim_result)
+foreach(target map scen scenario_yaml plan_yaml sim_result discrete_plan)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE fuzz_readers)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

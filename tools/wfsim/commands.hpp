@@ -27,6 +27,7 @@ void addViewCommand(CLI::App& app, Registry& registry);
 void addBenchCommand(CLI::App& app, Registry& registry);
 void addDemoCommand(CLI::App& app, Registry& registry);
 void addLifelongCommand(CLI::App& app, Registry& registry);
+void addConvertCommand(CLI::App& app, Registry& registry);
 
 // The project's source folder (build/generated/source_dir.cpp), for the shipped scenarios.
 const char* sourceDir();

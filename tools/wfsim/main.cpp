@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   cli::addBenchCommand(app, registry);
   cli::addDemoCommand(app, registry);
   cli::addLifelongCommand(app, registry);
+  cli::addConvertCommand(app, registry);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

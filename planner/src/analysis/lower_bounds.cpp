@@ -218,21 +218,12 @@ double AnyAngleDistance::operator()(Cell from, Cell to) {
   return -1.0;
 }
 
-LowerBounds lowerBounds(const Scenario& scenario) {
-  LowerBounds lb;
-  GridDistance distance(scenario.map);
-  for (const Agent& a : scenario.agents) {
-    const int d = distance(a.goal, a.start);
-    const double t = d < 0 ? 0.0 : d / a.speed;
-    lb.flowtime += t;
-    lb.makespan = std::max(lb.makespan, t);
-  }
-  return lb;
-}
+namespace {
 
-LowerBounds anyAngleLowerBounds(const Scenario& scenario) {
+// Each agent's distance (negative when unreachable: no bound) over its speed, summed and maximised.
+template <class Distance>
+LowerBounds boundsBy(const Scenario& scenario, Distance distance) {
   LowerBounds lb;
-  AnyAngleDistance distance(scenario.map);
   for (const Agent& a : scenario.agents) {
     const double d = distance(a.goal, a.start);
     const double t = d < 0.0 ? 0.0 : d / a.speed;
@@ -240,6 +231,16 @@ LowerBounds anyAngleLowerBounds(const Scenario& scenario) {
     lb.makespan = std::max(lb.makespan, t);
   }
   return lb;
+}
+
+}  // namespace
+
+LowerBounds lowerBounds(const Scenario& scenario) {
+  return boundsBy(scenario, GridDistance(scenario.map));
+}
+
+LowerBounds anyAngleLowerBounds(const Scenario& scenario) {
+  return boundsBy(scenario, AnyAngleDistance(scenario.map));
 }
 
 }  // namespace wfsim

@@ -48,7 +48,9 @@ Plan unitTimePlan(const Scenario& scenario, const std::vector<const std::vector<
 
 PlannerResult unitTimeResult(const Scenario& scenario, PlannerStatus status,
                              const std::vector<const std::vector<int>*>& paths) {
-  if (!status.solved()) return failure(status.kind, std::move(status.message));
+  // Built here rather than by failure(), so that this file needs no planner code (the fuzz
+  // targets link it for the discrete plan readers).
+  if (!status.solved()) return {std::move(status), Plan{}};
   return {std::move(status), unitTimePlan(scenario, paths)};
 }
 
