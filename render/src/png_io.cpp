@@ -9,6 +9,7 @@
 #include <string>
 
 #include "wfsim/errors.hpp"
+#include "wfsim/output_file.hpp"
 
 namespace wfsim::render {
 namespace {
@@ -41,14 +42,13 @@ using File = std::unique_ptr<std::FILE, FileCloser>;
 void writePng(const std::filesystem::path& path, const std::uint8_t* rgba, int width, int height,
               bool fast) {
   const std::string where = path.string();
-  std::string tmp = (path.parent_path() / ("." + path.filename().string() + ".XXXXXX")).string();
-  const int fd = ::mkstemp(tmp.data());
-  if (fd < 0)
-    throw InputError(where, "cannot write the file: " + std::string(std::strerror(errno)));
-  File file(::fdopen(fd, "wb"));
+  OutputFile out(path);
+  // libpng writes to a stdio stream; a duplicate descriptor, so that the stream's close leaves the
+  // output's own to commit().
+  const int fd = ::dup(out.fd());
+  File file(fd >= 0 ? ::fdopen(fd, "wb") : nullptr);
   if (!file) {
-    ::close(fd);
-    std::filesystem::remove(tmp);
+    if (fd >= 0) ::close(fd);
     throw InputError(where, "cannot write the file");
   }
   PngImage image;
@@ -66,17 +66,10 @@ void writePng(const std::filesystem::path& path, const std::uint8_t* rgba, int w
   const bool ok = png_image_write_to_stdio(img, file.get(), 0, rgb.data(), 0, nullptr) != 0;
   const bool closed = std::fclose(file.release()) == 0;
   if (!ok || !closed) {
-    std::filesystem::remove(tmp);
     throw InputError(
         where, "cannot write the PNG: " + (ok ? std::string("write failed") : image.message()));
   }
-  std::error_code ec;
-  std::filesystem::permissions(tmp, std::filesystem::perms(0644), ec);
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw InputError(where, "cannot write the file: " + ec.message());
-  }
+  out.commit();
 }
 
 void writePng(const std::filesystem::path& path, const Image& image, bool fast) {

@@ -7,6 +7,7 @@
 #include "async_writer.hpp"
 #include "video_encoder.hpp"
 #include "wfsim/errors.hpp"
+#include "wfsim/output_file.hpp"
 #include "wfsim/render/frame_renderer.hpp"
 #include "wfsim/render/frame_state.hpp"
 #include "wfsim/render/png_io.hpp"
@@ -16,6 +17,8 @@ namespace wfsim::render {
 namespace {
 
 constexpr long long kMaxFrames = 1000000;
+constexpr double kMinFps = 1e-3;
+constexpr double kMaxFps = 1e3;
 constexpr double kLogEvery = 5.0;  // seconds between progress log lines off a terminal
 
 double endOf(const Plan& plan, const RenderOptions& o) {
@@ -31,7 +34,10 @@ bool isFrameFolder(const std::filesystem::path& out) {
 }
 
 long long frameCount(const Plan& plan, const RenderOptions& o) {
-  if (!(o.fps > 0.0) || !std::isfinite(o.fps)) throw InputError("--fps", "must be positive");
+  // What ffmpeg's mp4 takes (at 1e-6 its frame durations overflow); one range for frames too.
+  if (!(o.fps >= kMinFps && o.fps <= kMaxFps)) {
+    throw InputError("--fps", "must lie in [0.001, 1000] frames per second");
+  }
   if (!(o.speed > 0.0) || !std::isfinite(o.speed)) throw InputError("--speed", "must be positive");
   if (!(o.from >= 0.0) || !std::isfinite(o.from)) throw InputError("--from", "must be >= 0");
   const double to = endOf(plan, o);
@@ -58,7 +64,7 @@ RenderSummary renderVideo(const Scenario& scenario, const Plan& plan,
                           const std::filesystem::path& out) {
   const long long frames = frameCount(plan, options);
   const bool folder = isFrameFolder(out);
-  if (!folder && out.extension() != ".mp4") {
+  if (!folder && out.extension() != ".mp4" && outputTarget(out).kind != OutputKind::kStream) {
     throw InputError(out.string(), "a video is OUT.mp4 or a folder DIR/ of PNG frames");
   }
   // H.264 in yuv420p needs even sizes.

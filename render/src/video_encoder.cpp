@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "wfsim/errors.hpp"
+#include "wfsim/output_file.hpp"
 
 extern char** environ;
 
@@ -28,6 +29,9 @@ constexpr const char* kPreset = "superfast";
 // interrupted before ffmpeg opened its output cannot then have ffmpeg create the temporary again
 // after the guard removed it. (/proc reopens the same file, so +faststart's second pass works.)
 constexpr const char* kOutputFd = "/proc/self/fd/3";
+// A stream cannot be read back: ffmpeg writes the descriptor itself, as a fragmented mp4.
+constexpr const char* kStreamOutput = "pipe:3";
+constexpr const char* kStreamFlags = "frag_keyframe+empty_moov";
 
 int waitFor(pid_t pid) {
   int status = 0;
@@ -64,24 +68,19 @@ std::optional<std::filesystem::path> findOnPath(const std::string& program) {
 }
 
 VideoEncoder::VideoEncoder(const std::filesystem::path& out, int width, int height, double fps)
-    : out_(out), frameBytes_(static_cast<std::size_t>(width) * height * 4) {
+    : frameBytes_(static_cast<std::size_t>(width) * height * 4) {
   const std::optional<std::filesystem::path> ffmpeg = findOnPath("ffmpeg");
   if (!ffmpeg) {
     throw ToolError("ffmpeg was not found on PATH; install ffmpeg to write " +
                         out.filename().string() + ", or give -o DIR/ for PNG frames",
                     kExitMissingTool);
   }
-  std::string tmp = (out.parent_path() / ("." + out.filename().string() + ".XXXXXX")).string();
-  const int tmpFd = ::mkostemp(tmp.data(), O_CLOEXEC);
-  if (tmpFd < 0) {
-    throw InputError(out.string(), "cannot write the file: " + std::string(std::strerror(errno)));
-  }
-  tmp_ = tmp;
+  out_ = std::make_unique<OutputFile>(out);
+  const bool stream = out_->target().kind == OutputKind::kStream;
   std::string log = (std::filesystem::temp_directory_path() / "wfsim-ffmpeg-XXXXXX").string();
   const int logFd = ::mkostemp(log.data(), O_CLOEXEC);
   if (logFd < 0) {
-    ::close(tmpFd);
-    std::filesystem::remove(tmp_);
+    out_.reset();
     throw ToolError("cannot create a log file for ffmpeg");
   }
   log_ = log;
@@ -90,7 +89,6 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& out, int width, int heig
   // process-wide SIGPIPE handler.
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) < 0) {
     ::close(logFd);
-    ::close(tmpFd);
     stop();
     throw ToolError("cannot open a pipe to ffmpeg");
   }
@@ -102,25 +100,30 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& out, int width, int heig
   std::snprintf(size, sizeof size, "%dx%d", width, height);
   std::snprintf(rate, sizeof rate, "%.6g", fps);
   const std::vector<std::string> args = {
-      "ffmpeg",   "-hide_banner", "-loglevel",   "error",   "-y",         "-f",     "rawvideo",
-      "-pix_fmt", "rgba",         "-video_size", size,      "-framerate", rate,     "-i",
-      "pipe:0",   "-an",          "-c:v",        "libx264", "-preset",    kPreset,  "-pix_fmt",
-      "yuv420p",  "-movflags",    "+faststart",  "-f",      "mp4",        kOutputFd};
+      "ffmpeg",      "-hide_banner", "-loglevel",
+      "error",       "-y",           "-f",
+      "rawvideo",    "-pix_fmt",     "rgba",
+      "-video_size", size,           "-framerate",
+      rate,          "-i",           "pipe:0",
+      "-an",         "-c:v",         "libx264",
+      "-preset",     kPreset,        "-pix_fmt",
+      "yuv420p",     "-movflags",    stream ? kStreamFlags : "+faststart",
+      "-f",          "mp4",          stream ? kStreamOutput : kOutputFd};
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
 
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
+  // First: the output may be our standard output, which the next actions replace.
+  posix_spawn_file_actions_adddup2(&actions, out_->fd(), 3);
   posix_spawn_file_actions_adddup2(&actions, sockets[1], STDIN_FILENO);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_adddup2(&actions, logFd, STDERR_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, tmpFd, 3);
   const int rc = ::posix_spawn(&pid_, ffmpeg->c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   ::close(sockets[1]);
   ::close(logFd);
-  ::close(tmpFd);
   if (rc != 0) {
     pid_ = -1;
     stop();
@@ -140,10 +143,9 @@ void VideoEncoder::stop() {
     waitFor(pid_);
     pid_ = -1;
   }
+  out_.reset();  // removes the temporary unless committed
   std::error_code ec;
-  if (!tmp_.empty()) std::filesystem::remove(tmp_, ec);
   if (!log_.empty()) std::filesystem::remove(log_, ec);
-  tmp_.clear();
   log_.clear();
 }
 
@@ -178,14 +180,12 @@ void VideoEncoder::finish() {
   const int status = waitFor(pid_);
   pid_ = -1;
   if (status < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) fail("failed");
-  std::error_code ec;
-  std::filesystem::permissions(tmp_, std::filesystem::perms(0644), ec);
-  std::filesystem::rename(tmp_, out_, ec);
-  if (ec) {
+  try {
+    out_->commit();
+  } catch (const InputError&) {
     stop();
-    throw InputError(out_.string(), "cannot write the file: " + ec.message());
+    throw;
   }
-  tmp_.clear();
   stop();
 }
 

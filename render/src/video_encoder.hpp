@@ -1,15 +1,22 @@
 #pragma once
 
 // Raw RGBA frames piped into an ffmpeg child process that encodes H.264 (libx264, yuv420p) into
-// an mp4. The file is written under a temporary name and renamed only when ffmpeg succeeds; a
-// failure, or an encoder dropped before finish(), stops ffmpeg and removes the temporary.
+// an mp4. A file is written under a temporary name and renamed only when ffmpeg succeeds; a
+// failure, or an encoder dropped before finish(), stops ffmpeg and removes the temporary. A device,
+// a FIFO or standard output ("-") gets a fragmented mp4 straight through, the form that needs no
+// seeking back.
 
 #include <sys/types.h>
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
+
+namespace wfsim {
+class OutputFile;
+}
 
 namespace wfsim::render {
 
@@ -32,8 +39,7 @@ class VideoEncoder {
   [[noreturn]] void fail(const std::string& what);
   void stop();
 
-  std::filesystem::path out_;
-  std::filesystem::path tmp_;
+  std::unique_ptr<OutputFile> out_;
   std::filesystem::path log_;
   std::size_t frameBytes_;
   int fd_ = -1;  // our end of the socket feeding ffmpeg's stdin

@@ -37,6 +37,7 @@ inline std::vector<std::string> splitCsv(const std::string& line) {
 }
 
 struct Csv {
+  std::string record;  // the sweep record bench writes first ("# wfsim bench ..."), if any
   std::vector<std::string> header;
   std::vector<CsvRow> rows;
   int malformed = 0;  // lines whose field count differs from the header's
@@ -47,6 +48,10 @@ inline Csv readCsv(const std::filesystem::path& path) {
   std::ifstream in(path);
   std::string line;
   if (!std::getline(in, line)) return csv;
+  if (!line.empty() && line[0] == '#') {
+    csv.record = line;
+    if (!std::getline(in, line)) return csv;
+  }
   csv.header = splitCsv(line);
   while (std::getline(in, line)) {
     const std::vector<std::string> f = splitCsv(line);

@@ -21,7 +21,7 @@ TEST(BenchResume, FinishedSweepIsSkipped) {
   const std::string out = (dir / "r.csv").string();
   ASSERT_EQ(runWfsim(std::string(kResumeSweep) + " -o " + out).exitCode, 0);
   const std::string before = testing::readText(out);
-  EXPECT_EQ(countLines(before), kResumeRuns + 1);
+  EXPECT_EQ(countLines(before), kResumeRuns + 2) << "the record, the header and a line a run";
   const auto again = runWfsim(std::string(kResumeSweep) + " -o " + out);
   EXPECT_EQ(again.exitCode, 0) << again.out;
   EXPECT_NE(again.out.find("0 runs (" + std::to_string(kResumeRuns) + " skipped)"),
@@ -39,10 +39,11 @@ TEST(BenchResume, ResumeRunsOnlyTheMissingRowsAndDropsATornLine) {
   const testing::Csv full = testing::readCsv(dir / "full.csv");
   ASSERT_EQ(full.rows.size(), kResumeRuns);
 
-  // Keep the header and the first 5 rows whole, and half of the 6th, as a killed run leaves it.
+  // Keep the record, the header and the first 5 rows whole, and half of the 6th, as a killed run
+  // leaves it.
   const std::string text = testing::readText(dir / "full.csv");
   std::size_t cut = 0;
-  for (int i = 0; i < 6; ++i) cut = text.find('\n', cut) + 1;
+  for (int i = 0; i < 7; ++i) cut = text.find('\n', cut) + 1;
   const std::size_t sixthEnd = text.find('\n', cut);
   testing::writeText(out, text.substr(0, cut) + text.substr(cut, (sixthEnd - cut) / 2));
 
@@ -89,8 +90,63 @@ TEST(BenchResume, ListShowsOnlyTheRunsStillToDo) {
   EXPECT_EQ(countLines(runWfsim(shard + " --list").out), kResumeRuns / 4);
   ASSERT_EQ(runWfsim(shard).exitCode, 0);
   EXPECT_EQ(runWfsim(shard + " --list").out, "");
-  EXPECT_EQ(countLines(runWfsim(std::string(kResumeSweep) + " --list -o " + out).out),
-            kResumeRuns - kResumeRuns / 4);
+  // The file records shard 2/4: the whole sweep is not listed (nor run) against it.
+  const auto whole = runWfsim(std::string(kResumeSweep) + " --list -o " + out);
+  EXPECT_EQ(whole.exitCode, 2) << whole.out;
+  EXPECT_NE(whole.out.find(out + ": records --shard 2/4, this run is --shard 1/1"),
+            std::string::npos)
+      << whole.out;
+}
+
+// A file records its sweep in its first line; a resume that would mix two sweeps in it is refused
+// with the flag that differs: another shard, flags that change what a row holds (--time-limit,
+// --param, --simulate), or runs that drop some of the file's rows. A sweep that grows (more
+// seeds, another stall level) resumes and records itself; a file without a record (an older
+// version) resumes as before and gets none.
+TEST(BenchResume, ResumeKeepsOneSweepInAFile) {
+  testing::TempDir dir;
+  const std::string out = (dir / "r.csv").string();
+  const std::string base = "bench --maps empty-64-64 --agents 8 --algos naive,c-repair";
+  ASSERT_EQ(runWfsim(base + " --seeds 1-2 -o " + out).exitCode, 0);
+  const std::string before = testing::readText(out);
+  const auto refused = [&](const std::string& flags, const std::string& expected) {
+    const auto r = runWfsim(base + " " + flags + " -o " + out);
+    EXPECT_EQ(r.exitCode, 2) << flags << "\n" << r.out;
+    EXPECT_EQ(countLines(r.out), 1u) << r.out;
+    EXPECT_NE(r.out.find(out + ": records " + expected), std::string::npos) << flags << "\n"
+                                                                            << r.out;
+    EXPECT_EQ(testing::readText(out), before) << flags;
+  };
+  refused("--seeds 1-2 --time-limit 60",
+          "--time-limit 30, this run has --time-limit 60, which gives other rows");
+  refused("--seeds 1-2 --param order=random", "no --param, this run has --param order=random");
+  refused("--seeds 1-2 --simulate", "no --simulate, this run has --simulate");
+  refused("--seeds 1-2 --shard 1/2", "--shard 1/1, this run is --shard 1/2");
+  refused("--seeds 2-3",
+          "--seeds 1-2 and holds run empty-64-64,random,8,1,c-repair, which this run (--seeds 2-3) "
+          "does not have");
+
+  // More seeds: the rows are kept, the new ones appended, the record is the new sweep's.
+  const auto grown = runWfsim(base + " --seeds 1,2,3 -o " + out);
+  ASSERT_EQ(grown.exitCode, 0) << grown.out;
+  EXPECT_NE(grown.out.find("2 runs (4 skipped)"), std::string::npos) << grown.out;
+  const testing::Csv csv = testing::readCsv(out);
+  EXPECT_EQ(csv.record,
+            "# wfsim bench --maps empty-64-64 --layout random --agents 8 --seeds 1-3 --algos "
+            "naive,c-repair --time-limit 30 --shard 1/1");
+  ASSERT_EQ(csv.rows.size(), 6u);
+  const std::string rows = before.substr(before.find('\n') + 1);  // the header and the rows
+  const std::string now = testing::readText(out);
+  EXPECT_EQ(now.substr(now.find('\n') + 1, rows.size()), rows) << "the rows were kept as written";
+
+  // An older file: no record, resumed as before.
+  const std::string old = (dir / "old.csv").string();
+  testing::writeText(old, before.substr(before.find('\n') + 1));
+  const auto resumed = runWfsim(base + " --seeds 1-3 --time-limit 60 -o " + old);
+  ASSERT_EQ(resumed.exitCode, 0) << resumed.out;
+  const testing::Csv oldCsv = testing::readCsv(old);
+  EXPECT_EQ(oldCsv.record, "");
+  EXPECT_EQ(oldCsv.rows.size(), 6u);
 }
 
 }  // namespace

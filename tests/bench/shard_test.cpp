@@ -43,6 +43,12 @@ TEST(BenchShard, ShardsTogetherGiveTheWholeSweep) {
     ASSERT_EQ(r.exitCode, 0) << r.out;
     const testing::Csv csv = testing::readCsv(part);
     EXPECT_EQ(csv.header, all.header);
+    // The shard records its sweep and its K/N in its first line.
+    EXPECT_EQ(csv.record,
+              "# wfsim bench --maps empty-64-64,warehouse-70x46 --layout random "
+              "--agents 8,16 --seeds 1-3 --algos naive,c-repair --time-limit 30 "
+              "--shard " +
+                  std::to_string(k) + "/3");
     // Round robin: shard k of 3 holds every third run from the k-th.
     EXPECT_EQ(csv.rows.size(), kShardRuns / kShards);
     for (const auto& row : csv.rows) {
@@ -50,9 +56,9 @@ TEST(BenchShard, ShardsTogetherGiveTheWholeSweep) {
           << testing::runKey(row) << " is in two shards";
     }
     shardRows += csv.rows.size();
-    // Concatenate as a user would: the header once, then every shard's rows.
+    // Concatenate as a user would: the record and header once, then every shard's rows.
     const std::string text = testing::readText(part);
-    joined << (k == 1 ? text : text.substr(text.find('\n') + 1));
+    joined << (k == 1 ? text : text.substr(text.find('\n', text.find('\n') + 1) + 1));
   }
   joined.close();
   EXPECT_EQ(shardRows, kShardRuns);

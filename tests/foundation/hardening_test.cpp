@@ -27,16 +27,25 @@ Scenario twoOnOpenMap() {
   return loadScenario(kBad / "resting.yaml");
 }
 
-Plan planOf(const std::filesystem::path& file, const Scenario& s) {
-  Plan p = readPlanFile(file);
-  matchScheduleToScenario(p, s, file.string());
+// The plan of plan-collide-late.yaml: agent0 rests at (2, 1) from t = 2, agent1 waits until `late`
+// and then walks through (2, 1). (Since issue 32 the reader refuses the file's times, beyond the
+// model's range; the validator itself still handles them.)
+Plan collideLate(double late) {
+  Plan p;
+  p.schedule.resize(2);
+  p.schedule[0].name = "agent0";
+  p.schedule[0].trajectory.points = {{0, Vec2(0, 1)}, {2, Vec2(2, 1)}};
+  p.schedule[1].name = "agent1";
+  p.schedule[1].trajectory.points = {
+      {0, Vec2(2, 0)}, {late, Vec2(2, 0)}, {late + 4096, Vec2(2, 2)}};
   return p;
 }
 
 // Defect 1: a waypoint time near 1e19 overflowed the time slot and dropped the pair test.
 TEST(Hardening, ValidatorFindsACollisionAtHugeTimes) {
   const Scenario s = twoOnOpenMap();
-  const ValidationReport r = validatePlan(s, planOf(kBad / "plan-collide-late.yaml", s));
+  EXPECT_THROW(readPlanFile(kBad / "plan-collide-late.yaml"), InputError);
+  const ValidationReport r = validatePlan(s, collideLate(1e19));
   EXPECT_TRUE(r.errors.empty());
   ASSERT_EQ(r.conflicts.size(), 1u);
   EXPECT_EQ(r.conflicts[0].b, 1);
@@ -96,7 +105,7 @@ TEST(Hardening, SlowestSpeedValidatesAtOnce) {
 // Defect 1: a waypoint far off the map is an error, not a walk over 1e300 cells.
 TEST(Hardening, WaypointFarOffTheMapIsAnError) {
   const Scenario s = twoOnOpenMap();
-  Plan p = planOf(kBad / "plan-rest-long.yaml", s);
+  Plan p = collideLate(1e3);
   p.schedule[1].trajectory.points[2].p = Vec2(1e300, 0);
   const ValidationReport r = validatePlan(s, p);
   ASSERT_FALSE(r.errors.empty());
@@ -117,42 +126,13 @@ TEST(Hardening, MapCellCountIsBounded) {
 // Defect 6: whatever the readers accept, the writers write back unchanged: names and numbers
 // drawn at random, scenario and plan written, read and compared.
 TEST(Hardening, ScenarioAndPlanRoundTripAnyNameAndNumber) {
-  const std::vector<std::string> pieces = {"a",
-                                           "Z",
-                                           "0",
-                                           "-",
-                                           " ",
-                                           "?",
-                                           "~",
-                                           ":",
-                                           "#",
-                                           "\r",
-                                           "\t",
-                                           "\"",
-                                           "\\",
-                                           "\n",
-                                           "'",
-                                           "null",
-                                           "Null",
-                                           "true",
-                                           "no",
-                                           "- x",
-                                           "? y",
-                                           "{",
-                                           "[",
-                                           "&",
-                                           "*",
-                                           "!",
-                                           "%",
-                                           "@",
-                                           "`",
-                                           ",",
-                                           "é",
-                                           "\xe2\x80\xa8",
-                                           "\xef\xbb\xbf",
-                                           "\xc2\x85",
-                                           "1e3",
-                                           ".inf"};
+  const std::vector<std::string> pieces = {
+      "a", "Z", "0", "-", " ", "?", "~", ":", "#", "\r", "\t", "\"", "\\", "\n", "'", "null",
+      "Null", "true", "no", "- x", "? y", "{", "[", "&", "*", "!", "%", "@", "`", ",", "é",
+      "\xe2\x80\xa8", "\xef\xbb\xbf", "\xc2\x85", "1e3", ".inf",
+      // Issue 32: keys past YAML's 1024-character limit
+      // for a simple key, plain and escaped.
+      std::string(1030, 'n'), std::string(180, '\x01'), std::string(100, '"')};
   Rng rng(17);
   for (int round = 0; round < 300; ++round) {
     Scenario s;
@@ -185,7 +165,7 @@ TEST(Hardening, ScenarioAndPlanRoundTripAnyNameAndNumber) {
       AgentPlan ap;
       ap.name = s.agents[i].name;
       ap.trajectory.points = {{0, centerOf(s.agents[i].start)},
-                              {rng.uniform(0, 1e15), centerOf(s.agents[i].goal)}};
+                              {rng.uniform(0, kMaxTime), centerOf(s.agents[i].goal)}};
       ap.stats.set("waits", static_cast<long long>(rng.below(1000)));
       plan.schedule.push_back(ap);
     }

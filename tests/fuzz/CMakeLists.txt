@@ -24,6 +24,7 @@ add_library(fuzz_readers STATIC
   ${root}/planner/src/model/grid_map.cpp
   ${root}/planner/src/io/input_file.cpp
   ${root}/planner/src/io/scenario.cpp
+  ${root}/planner/src/io/output_file.cpp
   ${root}/planner/src/io/plan.cpp
   ${root}/planner/src/io/schedule_lines.cpp
   ${root}/planner/src/io/sim_result.cpp

@@ -57,7 +57,7 @@ std::string tail(const fs::path& file, std::size_t chars = 1500) {
   return text.size() > chars ? "..." + text.substr(text.size() - chars) : text;
 }
 
-// Complete lines of a file (a header and rows).
+// Complete lines of a file (the sweep record, the header and rows).
 std::size_t lineCount(const fs::path& file) {
   return testing::countLines(testing::readText(file));
 }
@@ -152,6 +152,7 @@ class Cluster {
 void expectSameSweep(const fs::path& merged, const fs::path& reference) {
   const testing::Csv a = testing::readCsv(merged);
   const testing::Csv b = testing::readCsv(reference);
+  EXPECT_EQ(a.record, b.record) << "the merged file records the whole sweep";
   ASSERT_EQ(a.header, b.header);
   ASSERT_EQ(a.rows.size(), kRuns);
   ASSERT_EQ(b.rows.size(), kRuns);
@@ -189,19 +190,19 @@ TEST(Slurm, ArraySweepResumesAfterAKillAndMergesToTheOneProcessSweep) {
   const auto slurmStart = Clock::now();
   const std::string job = cluster.submit("1-" + std::to_string(kShards));
   ASSERT_FALSE(job.empty());
-  ASSERT_TRUE(waitFor([&] { return lineCount(killed) >= 2; }, 60s, 10ms))
+  ASSERT_TRUE(waitFor([&] { return lineCount(killed) >= 3; }, 60s, 10ms))
       << "task 2 wrote no row within 60 s: " << tail(dir / ("jobs/" + job + "_2.out"))
       << tail(dir / "log/slurmd.log");
   const CliResult cancel = cluster.slurm("scancel " + job + "_2");
   ASSERT_EQ(cancel.exitCode, 0) << cancel.out;
   ASSERT_TRUE(cluster.waitForJob(job, 90s)) << cluster.slurm("squeue").out;
   const double slurmSeconds = secondsSince(slurmStart);
-  const std::size_t rowsBeforeKill = lineCount(killed) - 1;
+  const std::size_t rowsBeforeKill = lineCount(killed) - 2;
   ASSERT_GE(rowsBeforeKill, 1u);
   ASSERT_LT(rowsBeforeKill, kRunsPerShard)
       << "task 2 finished before the cancel took effect; the sweep is too quick for this machine";
   for (int k : {1, 3, 4}) {
-    EXPECT_EQ(lineCount(results / ("shard-" + std::to_string(k) + "-of-4.csv")), kRunsPerShard + 1)
+    EXPECT_EQ(lineCount(results / ("shard-" + std::to_string(k) + "-of-4.csv")), kRunsPerShard + 2)
         << tail(dir / ("jobs/" + job + "_" + std::to_string(k) + ".out"));
   }
 
@@ -234,7 +235,7 @@ TEST(Slurm, ArraySweepResumesAfterAKillAndMergesToTheOneProcessSweep) {
         << log;
   }
   for (int k = 1; k <= kShards; ++k) {  // each run once
-    EXPECT_EQ(lineCount(results / ("shard-" + std::to_string(k) + "-of-4.csv")), kRunsPerShard + 1);
+    EXPECT_EQ(lineCount(results / ("shard-" + std::to_string(k) + "-of-4.csv")), kRunsPerShard + 2);
   }
 
   const CliResult merged = runCommand(merge);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <optional>
@@ -247,7 +248,9 @@ ExistingOutput scanOutput(
       break;
     }
     const std::uintmax_t next = offset + line.size() + 1;
-    if (lineNo == 1) {
+    if (lineNo == 1 && !line.empty() && line[0] == '#') {
+      out.record = line;  // the sweep's record (bench_record.hpp)
+    } else if (!out.hasHeader) {
       if (line + "\n" != header) {
         throw InputError(where,
                          "is not a results file of this version (its header differs); "
@@ -269,13 +272,23 @@ ExistingOutput scanOutput(
   return out;
 }
 
-CsvAppender::CsvAppender(const std::filesystem::path& path) : path_(path) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw InputError(path.string(), std::string("cannot open: ") + std::strerror(errno));
+CsvAppender::CsvAppender(const OutputTarget& target) : path_(target.path) {
+  if (target.standardOutput) {
+    std::fflush(stdout);
+    fd_ = STDOUT_FILENO;
+    ownsFd_ = false;
+    return;
+  }
+  // A file is appended to (resume); a device or a FIFO is written straight through.
+  const int flags = target.kind == OutputKind::kFile ? O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC
+                                                     : O_WRONLY | O_CLOEXEC | O_NOCTTY;
+  fd_ = ::open(path_.c_str(), flags, 0644);
+  if (fd_ < 0)
+    throw InputError(path_.string(), std::string("cannot open: ") + std::strerror(errno));
 }
 
 CsvAppender::~CsvAppender() {
-  if (fd_ >= 0) ::close(fd_);
+  if (ownsFd_ && fd_ >= 0) ::close(fd_);
 }
 
 void CsvAppender::append(const std::string& line) {

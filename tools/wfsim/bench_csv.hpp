@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bench_spec.hpp"
+#include "wfsim/output_file.hpp"
 
 namespace wfsim::bench {
 
@@ -82,10 +83,12 @@ struct ExistingOutput {
   std::uintmax_t keepBytes = 0;  // the file up to its last complete line
   bool tornLastLine = false;
   bool hasHeader = false;
+  std::optional<std::string> record;  // the first line, when it is a comment: the sweep's record
 };
 
-// Reads `path` (missing or empty: nothing done). Throws InputError when it is not a results CSV
-// of these columns (with or without the execution ones) or a complete line is malformed.
+// Reads `path` (missing or empty: nothing done). A first line starting with '#' is the file's
+// record, the header follows. Throws InputError when it is not a results CSV of these columns
+// (with or without the execution ones) or a complete line is malformed.
 ExistingOutput scanOutput(const std::filesystem::path& path, bool withExecution = false);
 // The same for a CSV whose first line is `header` (with its newline) and whose rows have
 // `fieldCount` fields; `idOf(fields, where)` gives a row's run id.
@@ -101,10 +104,11 @@ std::string optionalCount(const std::optional<long long>& v);
 // A row's message with one more problem: "a; b".
 std::string joinMessages(const std::string& a, const std::string& b);
 
-// Appends whole lines with one write(2) each to a file opened O_APPEND.
+// Appends whole lines with one write(2) each to a file opened O_APPEND, or to a device, a FIFO
+// or standard output (wfsim/output_file.hpp).
 class CsvAppender {
  public:
-  explicit CsvAppender(const std::filesystem::path& path);
+  explicit CsvAppender(const OutputTarget& target);
   ~CsvAppender();
   CsvAppender(const CsvAppender&) = delete;
   CsvAppender& operator=(const CsvAppender&) = delete;
@@ -113,6 +117,7 @@ class CsvAppender {
  private:
   std::filesystem::path path_;
   int fd_ = -1;
+  bool ownsFd_ = true;
 };
 
 template <class RowType>

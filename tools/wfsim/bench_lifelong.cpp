@@ -172,11 +172,11 @@ int runLifelongBench(const LifelongSweep& sweep, const std::map<std::string, Loa
   }
   const std::vector<LifelongKey> all = lifelongRunList(sweep);
   ExistingOutput existing;
-  if (!options.output.empty()) {
-    if (fs::is_directory(options.output)) {
-      throw InputError("-o", "'" + options.output.string() + "' is a folder");
-    }
-    existing = scanOutput(options.output, lifelongHeaderLine(), lifelongColumns().size(),
+  std::optional<OutputTarget> target;
+  if (!options.output.empty()) target = outputTarget(options.output);
+  // A device, a FIFO or standard output holds no rows yet: written straight through.
+  if (target && target->kind == OutputKind::kFile) {
+    existing = scanOutput(target->path, lifelongHeaderLine(), lifelongColumns().size(),
                           [](const std::vector<std::string>& f, const std::string& where) {
                             LifelongKey k;
                             k.map = f[0];
@@ -204,10 +204,10 @@ int runLifelongBench(const LifelongSweep& sweep, const std::map<std::string, Loa
     return kExitOk;
   }
   if (existing.tornLastLine) {
-    fs::resize_file(options.output, existing.keepBytes);
+    fs::resize_file(target->path, existing.keepBytes);
     std::cerr << "bench: dropped the torn last line of " << options.output.string() << "\n";
   }
-  CsvAppender output(options.output);
+  CsvAppender output(*target);
   if (!existing.hasHeader) output.append(lifelongHeaderLine());
   const std::size_t skipped = all.size() - todo.size();
   if (skipped > 0) {
@@ -229,10 +229,11 @@ int runLifelongBench(const LifelongSweep& sweep, const std::map<std::string, Loa
     if (!row.message.empty()) std::cerr << " (" << row.message << ")";
     std::cerr << "\n";
   }
-  std::cout << "bench --lifelong: " << todo.size() << " runs (" << skipped << " skipped), "
-            << complete << " delivered every task, " << invalid << " invalid";
-  if (options.simulate) std::cout << ", " << contacts << " with contacts";
-  std::cout << "; rows in " << options.output.string() << "\n";
+  std::ostream& report = target->standardOutput ? std::cerr : std::cout;
+  report << "bench --lifelong: " << todo.size() << " runs (" << skipped << " skipped), " << complete
+         << " delivered every task, " << invalid << " invalid";
+  if (options.simulate) report << ", " << contacts << " with contacts";
+  report << "; rows in " << options.output.string() << "\n";
   return kExitOk;
 }
 

@@ -1,15 +1,19 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 
 #include "bench_csv.hpp"
 #include "bench_lifelong.hpp"
 #include "bench_merge.hpp"
+#include "bench_options.hpp"
 #include "bench_progress.hpp"
+#include "bench_record.hpp"
 #include "bench_run.hpp"
 #include "bench_spec.hpp"
 #include "bench_sweep.hpp"
@@ -18,6 +22,7 @@
 #include "sim_flags.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/lifelong.hpp"
+#include "wfsim/output_file.hpp"
 #include "wfsim/planner.hpp"
 #include "wfsim/sim/simulator.hpp"
 #include "wfsim/wfi.hpp"
@@ -27,40 +32,6 @@ namespace wfsim::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The default --algos: every registered planner.
-std::string allPlanners() {
-  std::string names;
-  for (const std::string& n : plannerNames()) names += (names.empty() ? "" : ",") + n;
-  return names;
-}
-
-struct BenchOptions {
-  std::string maps = "empty-64-64,warehouse-70x46";
-  std::string agents = "50,100,150,200,250";
-  std::string seeds = "1-100";
-  std::string algos = allPlanners();
-  std::string layout = "random";
-  std::string mapDir;
-  std::string shard = "1/1";
-  std::string output;
-  double timeLimit = 30.0;
-  int jobs = 1;
-  bool simulate = false;
-  // --simulate's execution cases: empty when not given.
-  std::string execution;
-  std::string stalls;
-  std::string mode;
-  double maxAccel = 0.0;
-  double maxSpeed = 0.0;
-  bool list = false;
-  std::vector<std::string> params;
-  // --lifelong: Token Passing over task streams instead of one-shot instances.
-  bool lifelong = false;
-  std::string taskRates = "0.2,1,10";
-  int tasks = 500;
-  int parking = 0;
-};
 
 // The scenarios/ folder: beside the build folder the binary sits in (build/wfsim ->
 // scenarios/), else the one of the source tree this file was compiled from.
@@ -74,11 +45,6 @@ fs::path defaultMapDir() {
   const fs::path source = fs::path(__FILE__).parent_path().parent_path().parent_path();
   if (fs::is_directory(source / "scenarios")) return source / "scenarios";
   throw InputError("--map-dir", "no scenarios folder found beside the binary; pass --map-dir");
-}
-
-// A --maps item is a name in the map folder ("warehouse-70x46") or a path to a .map file.
-bool isMapPath(const std::string& item) {
-  return item.find('/') != std::string::npos || fs::path(item).extension() == ".map";
 }
 
 std::map<std::string, bench::LoadedMap> loadMaps(const std::vector<std::string>& items,
@@ -103,83 +69,6 @@ std::map<std::string, bench::LoadedMap> loadMaps(const std::vector<std::string>&
     }
   }
   return maps;
-}
-
-bool hasExecutionFlags(const BenchOptions& opt) {
-  return !opt.execution.empty() || !opt.stalls.empty() || !opt.mode.empty() ||
-         opt.maxAccel != 0.0 || opt.maxSpeed != 0.0;
-}
-
-// Every stall level (or none) times every execution, the executions of one level next to each
-// other; empty without execution flags.
-std::vector<bench::ExecutionCase> parseCases(const BenchOptions& opt) {
-  if (!hasExecutionFlags(opt)) return {};
-  const std::string mode = opt.mode.empty() ? "detect" : opt.mode;
-  std::vector<std::string> executions = {"timed"};
-  if (!opt.execution.empty()) {
-    executions = bench::parseNameList(opt.execution, "--execution");
-    for (const std::string& e : executions) (void)parseExecution(e);
-  }
-  std::vector<std::optional<sim::Stalls>> levels = {std::nullopt};
-  if (!opt.stalls.empty()) {
-    levels.clear();
-    std::vector<std::string> specs = bench::parseNameList(opt.stalls, "--stalls");
-    for (std::size_t i = 0; i < specs.size(); ++i) {
-      const sim::Stalls st = parseStalls(specs[i]);
-      for (std::size_t j = 0; j < i; ++j) {
-        const sim::Stalls& o = *levels[j];
-        if (o.probability == st.probability && o.minDuration == st.minDuration &&
-            o.maxDuration == st.maxDuration && o.seed == st.seed) {
-          throw InputError("--stalls", "'" + specs[i] + "' is the level '" + specs[j] + "' again");
-        }
-      }
-      levels.emplace_back(st);
-    }
-  }
-  std::vector<bench::ExecutionCase> cases;
-  for (const std::optional<sim::Stalls>& st : levels) {
-    for (const std::string& e : executions) {
-      bench::ExecutionCase& c = cases.emplace_back();
-      c.execution = e;
-      c.mode = mode;
-      c.maxAccel = opt.maxAccel;
-      c.maxSpeed = opt.maxSpeed;
-      if (st) {
-        c.stalled = true;
-        c.stallProbability = st->probability;
-        c.stallMin = st->minDuration;
-        c.stallMax = st->maxDuration;
-        c.stallSeedBase = st->seed;
-      }
-    }
-  }
-  return cases;
-}
-
-bench::Sweep parseSweep(const BenchOptions& opt) {
-  bench::Sweep sweep;
-  for (const std::string& item : bench::parseNameList(opt.maps, "--maps")) {
-    sweep.maps.push_back(isMapPath(item) ? fs::path(item).stem().string() : item);
-  }
-  sweep.layout = opt.layout;
-  for (std::uint64_t n : bench::parseNumberList(opt.agents, "--agents")) {
-    if (n < 1 || n > 1'000'000) {
-      throw InputError("--agents", std::to_string(n) + " is not between 1 and 1000000");
-    }
-    sweep.agents.push_back(static_cast<int>(n));
-  }
-  sweep.seeds = bench::parseNumberList(opt.seeds, "--seeds");
-  sweep.cases = parseCases(opt);
-  const std::vector<std::string> known = plannerNames();
-  sweep.algorithms = bench::parseNameList(opt.algos, "--algos");
-  for (const std::string& a : sweep.algorithms) {
-    if (std::find(known.begin(), known.end(), a) == known.end()) {
-      std::string names;
-      for (const std::string& k : known) names += (names.empty() ? "" : ", ") + k;
-      throw InputError("--algos", "unknown algorithm '" + a + "' (one of " + names + ")");
-    }
-  }
-  return sweep;
 }
 
 // Fails early, with exit 2, when a map cannot hold a requested number of agents at all.
@@ -213,6 +102,47 @@ void checkParams(const std::vector<ParamSetting>& settings,
       throw InputError("--param " + s.key, "no planner of --algos has this parameter");
     }
   }
+}
+
+// Whether resuming into a file that holds `existing` keeps it the rows of one sweep: its record
+// must name this run's shard and row flags, and every row in it must be one of this run's rows.
+// True when the runs differ from the recorded ones (a stall level added, say), so that the record
+// is to be rewritten; false for a file without a record (older versions), resumed as before.
+bool checkResume(const std::string& file, const bench::ExistingOutput& existing,
+                 const std::vector<RecordedFlag>& record, const std::set<std::string>& rowsOfMine) {
+  if (!existing.record) return false;
+  const std::vector<RecordedFlag> recorded =
+      sweepRecord(parseRecordLine(*existing.record, file + ":1"));
+  if (const auto d = firstDifference(recorded, record, FlagRole::kShard)) {
+    throw InputError(file, "records " + d->first + ", this run is " + d->second +
+                               ": each shard writes a file of its own");
+  }
+  if (const auto d = firstDifference(recorded, record, FlagRole::kRows)) {
+    throw InputError(file, "records " + d->first + ", this run has " + d->second +
+                               ", which gives other rows: resume with the recorded flags, or "
+                               "write to a new file");
+  }
+  const auto d = firstDifference(recorded, record, FlagRole::kRuns);
+  if (!d) return false;
+  for (const std::string& id : existing.done) {
+    if (!rowsOfMine.contains(id)) {
+      throw InputError(file, "records " + d->first + " and holds run " + id + ", which this run (" +
+                                 d->second + ") does not have: write to a new file");
+    }
+  }
+  return true;
+}
+
+// The file's first line replaced by `record` and the rest kept up to `keepBytes` (whole lines),
+// written whole (a temporary renamed over it).
+void replaceRecord(const fs::path& file, const std::string& record, std::uintmax_t keepBytes) {
+  std::ifstream in(file, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in.eof() && in.fail()) throw InputError(file.string(), "cannot read the file");
+  text.resize(std::min<std::uintmax_t>(keepBytes, text.size()));
+  const std::size_t firstLine = text.find('\n');
+  writeOutputFile(file,
+                  record + (firstLine == std::string::npos ? "" : text.substr(firstLine + 1)));
 }
 
 // bench --lifelong: planners x robots x task rates x seeds of generated lifelong instances. The
@@ -282,31 +212,40 @@ int runBench(const BenchOptions& opt) {
   const std::vector<bench::RunKey> mine = bench::shardOf(bench::runList(sweep), shard);
   const bool withExecution = !sweep.cases.empty();
 
+  const std::vector<RecordedFlag> record = sweepRecord(opt);
+  std::optional<OutputTarget> target;
   bench::ExistingOutput existing;
   if (!opt.output.empty()) {
-    if (fs::is_directory(opt.output)) throw InputError("-o", "'" + opt.output + "' is a folder");
-    existing = bench::scanOutput(opt.output, withExecution);
+    target = outputTarget(opt.output);
+    // A device, a FIFO or standard output holds no rows yet: written straight through.
+    if (target->kind == OutputKind::kFile)
+      existing = bench::scanOutput(target->path, withExecution);
   }
   // A run is to do when any of its rows is missing; only the missing cases are executed.
   std::vector<bench::Work> todo;
-  std::size_t rowsMine = 0, rowsTodo = 0;
+  std::set<std::string> rowsOfMine;
+  std::size_t rowsTodo = 0;
   for (const bench::RunKey& k : mine) {
     bench::Work w{k, {}};
     bool missing = false;
     if (!withExecution) {
-      missing = !existing.done.contains(bench::rowId(k, nullptr));
-      ++rowsMine;
+      const std::string id = bench::rowId(k, nullptr);
+      rowsOfMine.insert(id);
+      missing = !existing.done.contains(id);
       rowsTodo += missing ? 1 : 0;
     }
     for (std::size_t c = 0; c < sweep.cases.size(); ++c) {
-      ++rowsMine;
-      if (existing.done.contains(bench::rowId(k, &sweep.cases[c]))) continue;
+      const std::string id = bench::rowId(k, &sweep.cases[c]);
+      rowsOfMine.insert(id);
+      if (existing.done.contains(id)) continue;
       w.cases.push_back(c);
       missing = true;
       ++rowsTodo;
     }
     if (missing) todo.push_back(std::move(w));
   }
+  const std::size_t rowsMine = rowsOfMine.size();
+  const bool newRecord = checkResume(opt.output, existing, record, rowsOfMine);
   if (opt.list) {
     for (const bench::Work& w : todo) {
       if (!withExecution) std::cout << bench::rowId(w.key, nullptr) << "\n";
@@ -315,13 +254,22 @@ int runBench(const BenchOptions& opt) {
     return kExitOk;
   }
 
-  if (existing.tornLastLine) {
+  if (newRecord) {
+    // The file's sweep grew (a new stall level, say): its record is this run's now.
+    replaceRecord(target->path, recordLine(record), existing.keepBytes);
+  } else if (existing.tornLastLine) {
     // Keep only whole lines, so that the rows appended next start on a line of their own.
-    fs::resize_file(opt.output, existing.keepBytes);
+    fs::resize_file(target->path, existing.keepBytes);
+  }
+  if (existing.tornLastLine) {
     std::cerr << "bench: dropped the torn last line of " << opt.output << "\n";
   }
-  bench::CsvAppender output(opt.output);
-  if (!existing.hasHeader) output.append(bench::headerLine(withExecution));
+  bench::CsvAppender output(*target);
+  // No header: a new file (or one torn inside its header); it starts with the record unless that
+  // was kept. A file of an older version, with rows and no record, gets none.
+  if (!existing.hasHeader) {
+    output.append((existing.record ? "" : recordLine(record)) + bench::headerLine(withExecution));
+  }
   const std::size_t skipped = rowsMine - rowsTodo;
   if (skipped > 0) {
     std::cerr << "bench: " << skipped << " of " << rowsMine << " runs already in " << opt.output
@@ -332,15 +280,16 @@ int runBench(const BenchOptions& opt) {
   const bench::SweepTotals totals =
       bench::runSweep(todo, maps, settings, opt.jobs, output, progress);
   progress.close();
-  std::cout << "bench: " << totals.runs << " runs (" << skipped << " skipped), " << totals.solved
-            << " solved, " << totals.invalid << " invalid";
-  if (opt.simulate) std::cout << ", " << totals.contacts << " with contacts";
+  std::ostream& report = target->standardOutput ? std::cerr : std::cout;
+  report << "bench: " << totals.runs << " runs (" << skipped << " skipped), " << totals.solved
+         << " solved, " << totals.invalid << " invalid";
+  if (opt.simulate) report << ", " << totals.contacts << " with contacts";
   if (withExecution) {
-    std::cout << " (timed " << totals.timedContacts << " of " << totals.timedSimulated
-              << " executions, ordered " << totals.orderedContacts << " of "
-              << totals.orderedSimulated << ")";
+    report << " (timed " << totals.timedContacts << " of " << totals.timedSimulated
+           << " executions, ordered " << totals.orderedContacts << " of " << totals.orderedSimulated
+           << ")";
   }
-  std::cout << "; rows in " << opt.output << "\n";
+  report << "; rows in " << opt.output << "\n";
   return kExitOk;
 }
 
@@ -394,7 +343,7 @@ void addBenchCommand(CLI::App& app, Registry& registry) {
   sub->add_option("--parking", opt->parking,
                   "--lifelong: parking endpoints (default and at least: the robots)");
   // Before bench's runner: `bench merge` marks bench parsed too, and the first parsed one runs.
-  addBenchMergeCommand(*sub, registry, [opt] { return parseSweep(*opt); });
+  addBenchMergeCommand(*sub, registry, opt);
   registry.add(
       sub, [opt, sub] { return opt->lifelong ? runLifelongBench(*opt, *sub) : runBench(*opt); });
 }

@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/lifelong.hpp"
+#include "wfsim/output_file.hpp"
 #include "wfsim/planner.hpp"
 #include "wfsim/render/renderer.hpp"
 #include "wfsim/sim/simulator.hpp"
@@ -61,7 +62,7 @@ int runLifelongDemo(const std::string& scenarioPath, const std::string& algo,
   run.plan.source = {scenarioPath, static_cast<int>(s.agents.size())};
   std::ostringstream text;
   writeLifelongRun(text, s, run);
-  writeFileAtomically(dir / "run.yaml", text.str());
+  writeOutputFile(dir / "run.yaml", text.str());
   const LifelongMetrics& m = run.metrics;
   std::cout << "lifelong: " << algo << ", " << s.agents.size() << " robots, " << m.delivered << "/"
             << m.tasks << " tasks delivered by t = " << m.makespan << ", service time mean "

@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "inputs.hpp"
 #include "wfsim/errors.hpp"
+#include "wfsim/output_file.hpp"
 #include "wfsim/plan.hpp"
 #include "wfsim/wfi.hpp"
 
@@ -46,7 +47,7 @@ void addGenerateCommand(CLI::App& app, Registry& registry) {
   registry.add(sub, [opt] {
     const GridMap map = loadMovingAiMap(opt->map);
     std::filesystem::path mapRef = std::filesystem::path(opt->map).filename();
-    if (!opt->output.empty()) {
+    if (!opt->output.empty() && outputTarget(opt->output).kind == OutputKind::kFile) {
       // Name the map relative to where the scenario is written.
       const auto outDir = std::filesystem::absolute(opt->output).parent_path();
       mapRef = std::filesystem::relative(std::filesystem::absolute(opt->map), outDir);
@@ -71,7 +72,7 @@ void addGenerateCommand(CLI::App& app, Registry& registry) {
     if (opt->output.empty()) {
       std::cout << text.str();
     } else {
-      writeFileAtomically(opt->output, text.str());
+      writeOutputFile(opt->output, text.str());
     }
     return kExitOk;
   });

@@ -9,6 +9,7 @@
 #include "inputs.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/lifelong.hpp"
+#include "wfsim/output_file.hpp"
 #include "wfsim/wfi.hpp"
 
 namespace wfsim::cli {
@@ -52,8 +53,13 @@ void addLifelongCommand(CLI::App& app, Registry& registry) {
                   "memory to standard error")
       ->check(CLI::NonNegativeNumber);
   registry.add(sub, [opt] {
+    if (!opt->output.empty()) (void)outputTarget(opt->output);  // refused before the run
     const Scenario s = loadInputScenario(opt->input);
     if (!s.lifelong) throw InputError(opt->input.scenario, "has no 'tasks' (not lifelong)");
+    if (s.agents.empty() && !s.tasks.empty()) {
+      throw InputError(opt->input.scenario, "has " + std::to_string(s.tasks.size()) +
+                                                " task(s) and no robot to deliver them");
+    }
     const WellFormedReport wfi = checkWellFormed(s);
     if (!wfi.wellFormed) {
       std::cerr << "wfsim: " << opt->input.scenario << ": not well-formed MAPD: " << wfi.problem
@@ -75,18 +81,20 @@ void addLifelongCommand(CLI::App& app, Registry& registry) {
     }
     LifelongRun r = runLifelong(s, run);
     r.plan.source = planSourceOf(opt->input, s);
+    checkTimeRange(r.plan);  // a run its own validate could not read is no run to report
     if (!opt->output.empty()) {
       std::ostringstream text;
       writeLifelongRun(text, s, r);
-      writeFileAtomically(opt->output, text.str());
+      writeOutputFile(opt->output, text.str());
     }
     const LifelongMetrics& m = r.metrics;
-    std::cout << "lifelong " << opt->run.planner << ": " << s.agents.size() << " robots, "
-              << m.delivered << "/" << m.tasks << " tasks delivered, throughput " << m.throughput
-              << " per 100 time units, service time mean " << m.serviceMean << " p95 "
-              << m.serviceP95 << ", makespan " << m.makespan << ", planning per task mean "
-              << 1e3 * m.planMean << " ms p99 " << 1e3 * m.planP99 << " ms, total " << m.planTotal
-              << " s, parking moves " << m.parkingMoves << "\n";
+    (isStandardOutput(opt->output) ? std::cerr : std::cout)
+        << "lifelong " << opt->run.planner << ": " << s.agents.size() << " robots, " << m.delivered
+        << "/" << m.tasks << " tasks delivered, throughput " << m.throughput
+        << " per 100 time units, service time mean " << m.serviceMean << " p95 " << m.serviceP95
+        << ", makespan " << m.makespan << ", planning per task mean " << 1e3 * m.planMean
+        << " ms p99 " << 1e3 * m.planP99 << " ms, total " << m.planTotal << " s, parking moves "
+        << m.parkingMoves << "\n";
     if (!r.complete) {
       std::cerr << "wfsim: " << r.message << "\n";
       return static_cast<int>(kExitPlanningFailed);

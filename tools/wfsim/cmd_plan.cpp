@@ -4,6 +4,7 @@
 #include "inputs.hpp"
 #include "params.hpp"
 #include "wfsim/errors.hpp"
+#include "wfsim/output_file.hpp"
 #include "wfsim/planner.hpp"
 
 namespace wfsim::cli {
@@ -73,6 +74,7 @@ void addPlanCommand(CLI::App& app, Registry& registry) {
           "SECONDS"))
       ->capture_default_str();
   registry.add(sub, [opt] {
+    if (!opt->output.empty()) (void)outputTarget(opt->output);  // refused before planning
     const Scenario s = loadInputScenario(opt->input);
     auto planner = makePlanner(opt->algo);
     ParamValues params =
@@ -93,12 +95,15 @@ void addPlanCommand(CLI::App& app, Registry& registry) {
                 << " failed: " << result.status.message << "\n";
       return exitCodeOf(result.status.kind);
     }
+    checkTimeRange(plan);  // the same with -o and without
     if (!opt->output.empty()) writePlanFile(opt->output, plan);
-    std::cout << "statistics:\n";
+    // With -o -, standard output holds the plan: the statistics go to standard error.
+    std::ostream& report = isStandardOutput(opt->output) ? std::cerr : std::cout;
+    report << "statistics:\n";
     for (const auto& [key, value] : plan.stats.items()) {
-      std::cout << "  " << key << ": ";
-      std::visit([](const auto& v) { std::cout << std::boolalpha << v; }, value);
-      std::cout << "\n";
+      report << "  " << key << ": ";
+      std::visit([&report](const auto& v) { report << std::boolalpha << v; }, value);
+      report << "\n";
     }
     return static_cast<int>(kExitOk);
   });

@@ -7,6 +7,7 @@
 #include "output_guard.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/lifelong.hpp"
+#include "wfsim/output_file.hpp"
 #include "wfsim/render/renderer.hpp"
 #include "wfsim/sim_result.hpp"
 
@@ -90,14 +91,21 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
     if (!opt->size.empty()) parseSize(opt->size, opt->render);
     const std::filesystem::path out = opt->out;
     const bool still = opt->at.has_value();
-    if (still && out.extension() != ".png") {
+    // A folder takes a video's frames; a device, a FIFO or "-" takes the PNG (--at) or the mp4
+    // whatever its name.
+    const bool folder = !still && render::isFrameFolder(out);
+    const bool stream = !folder && outputTarget(out).kind == OutputKind::kStream;
+    if (still && !stream && out.extension() != ".png") {
       throw InputError("-o", "--at writes one PNG: name a .png file, not '" + opt->out + "'");
     }
-    if (!still && out.extension() == ".png") {
+    if (!still && !stream && out.extension() == ".png") {
       throw InputError("-o", "a video is OUT.mp4 or DIR/; give --at T for one PNG");
     }
-    const TemporaryOutputGuard guard(out);  // no partial .OUT.XXXXXX left on INT or TERM
-    const ShownRun run = loadShownRun(opt->input, opt->sim, &std::cout);
+    // No partial .OUT.XXXXXX left on INT or TERM (beside a link's target, where it is written).
+    std::optional<TemporaryOutputGuard> guard;
+    if (!stream) guard.emplace(folder ? out : outputTarget(out).path);
+    std::ostream& report = isStandardOutput(out) ? std::cerr : std::cout;
+    const ShownRun run = loadShownRun(opt->input, opt->sim, &report);
     const Scenario& s = run.scenario;
     const Plan& plan = run.plan;
     const sim::SimResult* c = run.contacts();
@@ -118,8 +126,8 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
     }
     if (still) {
       render::renderStill(s, plan, c, *opt->at, opt->render, out);
-      std::cout << "wrote " << opt->out << " (" << opt->render.width << "x" << opt->render.height
-                << ", t = " << *opt->at << " s)\n";
+      report << "wrote " << opt->out << " (" << opt->render.width << "x" << opt->render.height
+             << ", t = " << *opt->at << " s)\n";
       return kExitOk;
     }
     opt->render.progress = stderrIsTerminal();
@@ -127,9 +135,8 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
     const render::RenderSummary r = render::renderVideo(s, plan, c, opt->render, out);
     char rate[32];
     std::snprintf(rate, sizeof rate, "%.1f", r.fps());
-    std::cout << "wrote " << opt->out << ": " << r.frames << " frames in " << r.seconds << " s ("
-              << rate << " fps, rendering and "
-              << (render::isFrameFolder(out) ? "writing" : "encoding") << ")\n";
+    report << "wrote " << opt->out << ": " << r.frames << " frames in " << r.seconds << " s ("
+           << rate << " fps, rendering and " << (folder ? "writing" : "encoding") << ")\n";
     return kExitOk;
   });
 }

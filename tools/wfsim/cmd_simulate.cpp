@@ -9,6 +9,7 @@
 #include "sim_flags.hpp"
 #include "wfsim/dependency_graph.hpp"
 #include "wfsim/errors.hpp"
+#include "wfsim/output_file.hpp"
 #include "wfsim/sim/simulator.hpp"
 #include "wfsim/validator.hpp"
 
@@ -95,6 +96,13 @@ void addSimulateCommand(CLI::App& app, Registry& registry) {
       throw InputError("--executed-plan", "needs --execution ordered in detect mode");
     if (opt->graphOnly > 0 && !ordered)
       throw InputError("--graph-only", "needs --execution ordered");
+    const bool resultToStdout = isStandardOutput(opt->output);
+    const bool planToStdout = isStandardOutput(opt->executedPlan);
+    if (resultToStdout && planToStdout)
+      throw InputError("--executed-plan", "- is standard output, which -o - takes already");
+    for (const std::string& out : {opt->output, opt->executedPlan}) {
+      if (!out.empty()) (void)outputTarget(out);  // refused before simulating
+    }
     const LoadedRun run = loadScenarioAndPlan(opt->input, true);
     const Scenario& s = run.scenario;
     const Plan& plan = run.plan;
@@ -145,7 +153,7 @@ void addSimulateCommand(CLI::App& app, Registry& registry) {
       executed.source = planSourceOf(opt->input, s);
       writePlanFile(opt->executedPlan, executed);
     }
-    std::cout << sim::summaryLine(r) << "\n";
+    (resultToStdout || planToStdout ? std::cerr : std::cout) << sim::summaryLine(r) << "\n";
     const bool contact = r.robotContacts + r.wallContacts > 0;
     return opt->failOnContact && contact ? kExitConflict : kExitOk;
   });

@@ -8,6 +8,7 @@
 #include "inputs.hpp"
 #include "viewer_page.hpp"
 #include "wfsim/errors.hpp"
+#include "wfsim/output_file.hpp"
 #include "wfsim/plan.hpp"
 #include "wfsim/render/frame_state.hpp"
 #include "wfsim/render/style.hpp"
@@ -122,6 +123,7 @@ void addViewCommand(CLI::App& app, Registry& registry) {
                   "slowdowns applied to the motion");
   sub->add_option("-o,--output", opt->out, "The page to write, e.g. run.html")->required();
   registry.add(sub, [opt] {
+    (void)outputTarget(opt->out);  // refused before reading the run
     const ShownRun run = loadShownRun(opt->input, opt->sim, nullptr);
     const Scenario& s = run.scenario;
     const std::optional<sim::SimResult>& result = run.result;
@@ -132,10 +134,11 @@ void addViewCommand(CLI::App& app, Registry& registry) {
     const std::size_t at = page.find(marker);
     if (at == std::string::npos) throw std::runtime_error("the viewer page lacks its data marker");
     page.replace(at, marker.size(), data);
-    writeFileAtomically(opt->out, page);
-    std::cout << "wrote " << opt->out << " (" << s.agents.size() << " robots, "
-              << (result ? std::to_string(result->contacts.size()) + " contacts, " : "")
-              << page.size() / 1024 << " KiB): open it in a browser\n";
+    writeOutputFile(opt->out, page);
+    (isStandardOutput(opt->out) ? std::cerr : std::cout)
+        << "wrote " << opt->out << " (" << s.agents.size() << " robots, "
+        << (result ? std::to_string(result->contacts.size()) + " contacts, " : "")
+        << page.size() / 1024 << " KiB): open it in a browser\n";
     return kExitOk;
   });
 }

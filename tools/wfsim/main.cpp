@@ -1,6 +1,7 @@
 #include <unistd.h>
 
 #include <iostream>
+#include <string>
 
 #include "commands.hpp"
 #include "wfsim/errors.hpp"
@@ -10,6 +11,31 @@ namespace wfsim::cli {
 bool stderrIsTerminal() {
   return ::isatty(STDERR_FILENO) != 0;
 }
+
+namespace {
+
+// An error line with every run of more digits than any number wfsim prints (a double's 17, a
+// 64-bit integer's 20) cut to its first 12: a 300-digit argument, or a huge double printed in
+// fixed notation, is named, not echoed whole.
+std::string withLongNumbersCut(const std::string& message) {
+  constexpr std::size_t kLongest = 24, kKept = 12;
+  std::string out;
+  for (std::size_t i = 0; i < message.size();) {
+    std::size_t j = i;
+    while (j < message.size() && message[j] >= '0' && message[j] <= '9') ++j;
+    if (j == i) {
+      out += message[i++];
+      continue;
+    }
+    out += j - i > kLongest
+               ? message.substr(i, kKept) + "... (" + std::to_string(j - i) + " digits)"
+               : message.substr(i, j - i);
+    i = j;
+  }
+  return out;
+}
+
+}  // namespace
 
 }  // namespace wfsim::cli
 
@@ -43,7 +69,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::Success&) {
     return kExitOk;  // a flag that printed what was asked, such as plan --help-params
   } catch (const CLI::ParseError& e) {
-    std::cerr << "wfsim: " << e.what() << " (see wfsim --help)\n";
+    std::cerr << "wfsim: " << cli::withLongNumbersCut(e.what()) << " (see wfsim --help)\n";
     return kExitBadInput;
   }
   try {
@@ -51,10 +77,10 @@ int main(int argc, char** argv) {
       if (sub->parsed()) return run();
     }
   } catch (const InputError& e) {
-    std::cerr << "wfsim: " << e.what() << "\n";
+    std::cerr << "wfsim: " << cli::withLongNumbersCut(e.what()) << "\n";
     return kExitBadInput;
   } catch (const ToolError& e) {
-    std::cerr << "wfsim: " << e.what() << "\n";
+    std::cerr << "wfsim: " << cli::withLongNumbersCut(e.what()) << "\n";
     return e.exitCode();
   } catch (const std::exception& e) {
     std::cerr << "wfsim: internal error: " << e.what() << "\n";

@@ -56,8 +56,14 @@ void fillCommonStatistics(Plan& plan, const Scenario& scenario, const std::strin
                           bool solved, double runtimeSeconds,
                           const LowerBounds* lowerBounds = nullptr);
 
+// Throws InputError when a time of the plan lies beyond the model's range (kMaxTime), where the
+// readers refuse it: what the producers of plans check before they claim a run.
+void checkTimeRange(const Plan& plan);
+
+// Throws as checkTimeRange does rather than write a plan that does not read back.
 void writePlanYaml(std::ostream& out, const Plan& plan);
-// Writes to a temporary file beside `path` and renames it, so no half-written plan is left.
+// Writes the plan to the output `path` (wfsim/output_file.hpp: a file is replaced whole, never left
+// half-written; a device, a FIFO or "-" is written straight through).
 void writePlanFile(const std::filesystem::path& path, const Plan& plan);
 Plan readPlanFile(const std::filesystem::path& path);
 // The same from the text of a plan YAML; `file` names it in messages.
@@ -66,8 +72,5 @@ Plan parsePlanYaml(const std::string& yamlText, const std::string& file);
 // Orders the schedule like the scenario's agents; throws InputError when an agent is missing or
 // unknown.
 void matchScheduleToScenario(Plan& plan, const Scenario& scenario, const std::string& where);
-
-// Writes text to path atomically (temporary file, then rename).
-void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace wfsim

@@ -7,6 +7,14 @@
 
 namespace wfsim {
 
+// The times the model keeps to its 1e-6 resolution: doubles up to 1e9 lie 1.2e-7 apart at most,
+// so a time, and a difference of two, stays exact to 1e-6 through the sums the model takes. (At
+// 1e16 they are 2 apart and a short move vanishes.) Scenarios and plans with a time beyond it are
+// refused when read, and no plan beyond it is written.
+inline constexpr double kMaxTime = 1e9;
+// "WHAT = T is beyond the model's time range (at most 1e9)", the one message of a refused time.
+std::string beyondTimeRange(const std::string& what, double t);
+
 struct Waypoint {
   double t = 0.0;
   Vec2 p = Vec2::Zero();

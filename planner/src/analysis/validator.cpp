@@ -21,6 +21,10 @@ std::string point(const Vec2& p) {
   return "(" + fmt(p.x()) + ", " + fmt(p.y()) + ")";
 }
 
+// Every check of a schedule's shape has the one tolerance of the model (kContactTolerance, the
+// overlap that is still a touch): a position within it of where it should be is there.
+constexpr double kTolerance = kContactTolerance;
+
 // A lifelong robot (anyGoal) ends wherever its last task or parking move left it.
 void checkShape(const Agent& agent, const Trajectory& tr, ValidationReport& report, bool anyGoal) {
   const std::string who = "agent '" + agent.name + "'";
@@ -29,26 +33,38 @@ void checkShape(const Agent& agent, const Trajectory& tr, ValidationReport& repo
     report.errors.push_back(who + " has no waypoints");
     return;
   }
-  if (std::abs(pts.front().t) > 1e-9)
+  if (std::abs(pts.front().t) > kTolerance)
     report.errors.push_back(who + " starts at t = " + fmt(pts.front().t) + ", not 0");
-  if ((pts.front().p - centerOf(agent.start)).norm() > 1e-6) {
+  if ((pts.front().p - centerOf(agent.start)).norm() > kTolerance) {
     report.errors.push_back(who + " starts at " + point(pts.front().p) + ", not at its start " +
                             point(centerOf(agent.start)));
   }
-  if (!anyGoal && (pts.back().p - centerOf(agent.goal)).norm() > 1e-6) {
+  if (!anyGoal && (pts.back().p - centerOf(agent.goal)).norm() > kTolerance) {
     report.errors.push_back(who + " ends at " + point(pts.back().p) + ", not at its goal " +
                             point(centerOf(agent.goal)));
   }
+  // The speed limit with the same tolerance: a follower that moves at most at the agent's speed
+  // goes as close to each waypoint as it can, and must come within the tolerance of it. Rounding
+  // in each waypoint passes; many small excesses do not add up to a jump, since the follower's lag
+  // grows only on a move above the speed (and then that move is the one reported).
+  Vec2 follower = pts.front().p;
   for (std::size_t i = 1; i < pts.size(); ++i) {
     const double dt = pts[i].t - pts[i - 1].t;
-    const double dist = (pts[i].p - pts[i - 1].p).norm();
     if (dt < 0.0) {
       report.errors.push_back(who + ": time goes back at waypoint " + std::to_string(i) +
                               " (t = " + fmt(pts[i].t) + ")");
-    } else if (dist > agent.speed * dt * (1.0 + 1e-9) + 1e-9) {
+      follower = pts[i].p;
+      continue;
+    }
+    const Vec2 gap = pts[i].p - follower;
+    const double reach = agent.speed * dt;
+    follower = gap.norm() <= reach ? pts[i].p : Vec2(follower + gap * (reach / gap.norm()));
+    if ((pts[i].p - follower).norm() > kTolerance) {
+      const double dist = (pts[i].p - pts[i - 1].p).norm();
       report.errors.push_back(who + ": waypoint " + std::to_string(i) + " at t = " + fmt(pts[i].t) +
                               " needs speed " + fmt(dt > 0 ? dist / dt : kInfinity) + ", above " +
                               fmt(agent.speed));
+      follower = pts[i].p;  // one report per excess, then on from the waypoint
     }
   }
 }

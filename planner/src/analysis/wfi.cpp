@@ -82,12 +82,14 @@ WellFormedReport checkWellFormed(const Scenario& s) {
     endpoint[map.index(a.goal)] = 1;
     owner.emplace(map.index(a.start), "start " + toString(a.start) + " of agent '" + a.name + "'");
   }
-  // The definition asks for 2N distinct endpoints: no goal may be any agent's start.
+  // No goal may be another agent's start (goals and starts are distinct among themselves by
+  // checkScenario); a robot whose goal is its own start is already there, one endpoint.
   for (const Agent& a : s.agents) {
+    if (a.goal == a.start) continue;
     const std::string goal = "goal " + toString(a.goal) + " of agent '" + a.name + "'";
     if (auto it = owner.find(map.index(a.goal)); it != owner.end()) {
-      return {false, "the " + goal + " is also the " + it->second +
-                         " (the endpoints must be 2N distinct cells)"};
+      return {false,
+              "the " + goal + " is also the " + it->second + " (robots' endpoints must differ)"};
     }
     owner.emplace(map.index(a.goal), goal);
   }

@@ -1,10 +1,8 @@
 #include "wfsim/plan.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -15,6 +13,7 @@
 #include "io/yaml_util.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/lower_bounds.hpp"
+#include "wfsim/output_file.hpp"
 
 namespace wfsim {
 
@@ -125,7 +124,18 @@ StatValue parseScalar(const YAML::Node& node) {
 
 }  // namespace
 
+void checkTimeRange(const Plan& plan) {
+  for (const AgentPlan& a : plan.schedule) {
+    for (const Waypoint& w : a.trajectory.points) {
+      if (!(std::abs(w.t) <= kMaxTime)) {
+        throw InputError("plan", "agent '" + a.name + "': " + beyondTimeRange("t", w.t));
+      }
+    }
+  }
+}
+
 void writePlanYaml(std::ostream& out, const Plan& plan) {
+  checkTimeRange(plan);  // what is written reads back
   if (!plan.source.scenario.empty() || plan.source.agents > 0) {
     out << "source: {scenario: " << quoteIfNeeded(plan.source.scenario)
         << ", agents: " << plan.source.agents << "}\n";
@@ -134,7 +144,7 @@ void writePlanYaml(std::ostream& out, const Plan& plan) {
   writeStats(out, plan.stats, "  ");
   out << (plan.schedule.empty() ? "schedule: {}\n" : "schedule:\n");
   for (const AgentPlan& a : plan.schedule) {
-    out << "  " << quoteIfNeeded(a.name) << ":\n";
+    out << yamlutil::mappingKey("  ", a.name) << "\n";
     for (const Waypoint& w : a.trajectory.points) {
       out << "    - {x: " << formatNumber(w.p.x()) << ", y: " << formatNumber(w.p.y())
           << ", t: " << formatNumber(w.t) << "}\n";
@@ -146,37 +156,16 @@ void writePlanYaml(std::ostream& out, const Plan& plan) {
     out << "agents:\n";
     for (const AgentPlan& a : plan.schedule) {
       if (a.stats.items().empty()) continue;
-      out << "  " << quoteIfNeeded(a.name) << ":\n";
+      out << yamlutil::mappingKey("  ", a.name) << "\n";
       writeStats(out, a.stats, "    ");
     }
-  }
-}
-
-void writeFileAtomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path.string(), "cannot write the file");
-    out << text;
-    out.flush();
-    if (!out) {
-      out.close();
-      std::filesystem::remove(tmp);
-      throw InputError(path.string(), "write failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw InputError(path.string(), "cannot write the file: " + ec.message());
   }
 }
 
 void writePlanFile(const std::filesystem::path& path, const Plan& plan) {
   std::ostringstream text;
   writePlanYaml(text, plan);
-  writeFileAtomically(path, text.str());
+  writeOutputFile(path, text.str());
 }
 
 Plan readPlanFile(const std::filesystem::path& path) {
@@ -215,7 +204,17 @@ Trajectory readWaypoints(const std::string& file, const YAML::Node& list, const 
     Waypoint p;
     p.p = Vec2(number(file, require(file, w, "x", ctx), "x"),
                number(file, require(file, w, "y", ctx), "y"));
-    p.t = number(file, require(file, w, "t", ctx), "t");
+    const YAML::Node t = require(file, w, "t", ctx);
+    p.t = number(file, t, "t");
+    if (!(std::abs(p.t) <= kMaxTime)) {
+      throw InputError(where(file, t), beyondTimeRange("'t'", p.t));
+    }
+    for (const auto& kv : w) {
+      const std::string key = keyText(file, kv.first);
+      if (key != "x" && key != "y" && key != "t") {
+        throw InputError(where(file, kv.first), "unknown waypoint key '" + key + "' in " + ctx);
+      }
+    }
     tr.points.push_back(p);
   }
   return tr;

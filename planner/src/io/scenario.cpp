@@ -1,5 +1,6 @@
 #include "wfsim/scenario.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -12,6 +13,7 @@
 #include "io/schedule_lines.hpp"
 #include "io/yaml_util.hpp"
 #include "wfsim/errors.hpp"
+#include "wfsim/trajectory.hpp"
 
 namespace wfsim {
 
@@ -72,6 +74,10 @@ void parseTasks(const std::string& file, const YAML::Node& root, Scenario& s) {
     task.release = number(file, require(file, t, "release", who), who + " release");
     if (task.release < 0.0) {
       throw InputError(where(file, t["release"]), "'" + who + " release' must not be negative");
+    }
+    if (task.release > kMaxTime) {
+      throw InputError(where(file, t["release"]),
+                       beyondTimeRange("'" + who + " release'", task.release));
     }
     task.pickup = parseCell(file, require(file, t, "pickup", who), who + " pickup");
     task.delivery = parseCell(file, require(file, t, "delivery", who), who + " delivery");
@@ -143,6 +149,7 @@ std::optional<Scenario> scenarioFromTree(const YAML::Node& root, const std::file
   Scenario s;
   const YAML::Node mapNode = require(file, root, "map", "the scenario");
   if (mapNode.IsScalar()) {
+    if (mapNode.Scalar().empty()) throw InputError(where(file, mapNode), "'map' names no file");
     s.mapFile = mapNode.Scalar();
     s.map = loadMovingAiMap(path.parent_path() / s.mapFile);
   } else if (mapNode.IsMap()) {
@@ -209,12 +216,31 @@ Scenario parseScenarioYaml(const std::string& yamlText, const std::filesystem::p
       [&] { return parseScenarioYamlTree(yamlText, path); });
 }
 
+namespace {
+
+// "version 1" (or "version 1.0"): the word, blanks, a version number.
+bool isScenVersionLine(std::string line) {
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  const std::size_t blanks = line.find_first_not_of(" \t", 7);
+  if (line.rfind("version", 0) != 0 || blanks == 7 || blanks == std::string::npos) return false;
+  const std::size_t end = line.find_last_not_of(" \t") + 1;
+  const std::string number = line.substr(blanks, end - blanks);
+  const std::size_t dot = number.find('.');
+  const auto digits = [](const std::string& d) {
+    return !d.empty() && d.find_first_not_of("0123456789") == std::string::npos;
+  };
+  return digits(number.substr(0, dot)) &&
+         (dot == std::string::npos || digits(number.substr(dot + 1)));
+}
+
+}  // namespace
+
 Scenario parseMovingAiScen(const std::string& text, const std::string& file, int agentLimit,
                            const std::function<GridMap(const std::string&)>& loadMap) {
   std::istringstream in(text);
   std::string line;
   int lineNo = 1;
-  if (!std::getline(in, line) || (line.rfind("version", 0) != 0)) {
+  if (!std::getline(in, line) || !isScenVersionLine(line)) {
     throw InputError(file + ":1", "expected 'version 1'");
   }
   Scenario s;
@@ -234,13 +260,10 @@ Scenario parseMovingAiScen(const std::string& text, const std::string& file, int
     }
     int v[6];
     for (int k = 0; k < 6; ++k) {
-      std::size_t used = 0;
-      try {
-        v[k] = std::stoi(cols[2 + k], &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != cols[2 + k].size()) {
+      // The integer alone, as MovingAI writes it: no '+', no space (std::stoi took "+0", " 0").
+      const std::string& c = cols[2 + k];
+      const auto [end, ec] = std::from_chars(c.data(), c.data() + c.size(), v[k]);
+      if (c.empty() || ec != std::errc() || end != c.data() + c.size()) {
         throw InputError(here, "column " + std::to_string(3 + k) +
                                    " is not an integer: " + quoted(cols[2 + k].substr(0, 40)));
       }
@@ -277,6 +300,9 @@ Scenario loadMovingAiScen(const std::filesystem::path& path, int agentLimit,
   const std::string text = readRegularFile(path, kMaxYamlBytes);
   return parseMovingAiScen(text, file, agentLimit, [&](const std::string& column) {
     if (!mapOverride.empty()) return loadMovingAiMap(mapOverride);
+    if (column.empty()) {
+      throw InputError(file, "the map column names no file (--map FILE names one)");
+    }
     const std::filesystem::path beside = path.parent_path() / column;
     if (!std::filesystem::exists(beside, ec)) {
       throw InputError(beside.string(),
@@ -401,6 +427,7 @@ void checkTasks(const Scenario& s, const std::string& where) {
     const std::string who = "task '" + t.name + "'";
     if (!std::isfinite(t.release) || t.release < 0.0)
       throw InputError(where, who + " has release " + formatValue(t.release) + ", not a time >= 0");
+    if (t.release > kMaxTime) throw InputError(where, beyondTimeRange(who + " release", t.release));
     for (const auto& [cell, what] :
          {std::pair{t.pickup, "pickup"}, std::pair{t.delivery, "delivery"}}) {
       if (!s.map.inBounds(cell))

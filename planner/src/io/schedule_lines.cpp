@@ -71,7 +71,8 @@ std::optional<Waypoint> waypointLine(std::string_view line) {
   const auto y = in.number();
   if (!y || !in.part(", t: ")) return std::nullopt;
   const auto t = in.number();
-  if (!t || !in.part("}") || !in.atEnd()) return std::nullopt;
+  // A time beyond the model's range is refused by the tree's reader, with its message.
+  if (!t || !(std::fabs(*t) <= kMaxTime) || !in.part("}") || !in.atEnd()) return std::nullopt;
   return Waypoint{*t, Vec2(*x, *y)};
 }
 

@@ -7,6 +7,7 @@
 
 #include "io/yaml_util.hpp"
 #include "wfsim/errors.hpp"
+#include "wfsim/output_file.hpp"
 #include "wfsim/plan.hpp"
 
 namespace wfsim::sim {
@@ -446,7 +447,7 @@ void writeSimResultFile(const std::filesystem::path& path, const SimResult& r,
   writeDisagreements(out, r, scenario);
   out << YAML::EndMap;
   if (!out.good()) throw ToolError("cannot format the result: " + out.GetLastError());
-  writeFileAtomically(path, std::string("# wfsim simulate result\n") + out.c_str() + "\n");
+  writeOutputFile(path, std::string("# wfsim simulate result\n") + out.c_str() + "\n");
 }
 
 SimResult readSimResultFile(const std::filesystem::path& path, const Scenario& scenario) {

@@ -248,4 +248,14 @@ inline std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
+// A block mapping's key at `indent`, with its ':' (the value follows on the same line or the
+// next). A key whose text is longer than YAML allows a simple key (1024 characters, yaml-cpp
+// refuses more) is written in the explicit form, "? KEY" and ":" on a line of its own.
+inline std::string mappingKey(const std::string& indent, const std::string& name) {
+  constexpr std::size_t kSimpleKeyLimit = 1000;  // with room for the quotes and the ':'
+  const std::string key = quoted(name);
+  if (key.size() <= kSimpleKeyLimit) return indent + key + ":";
+  return indent + "? " + key + "\n" + indent + ":";
+}
+
 }  // namespace wfsim::yamlutil

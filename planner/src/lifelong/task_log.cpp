@@ -14,8 +14,8 @@ void writeLifelongRun(std::ostream& out, const Scenario& s, const LifelongRun& r
   out << (run.log.empty() ? "tasks: {}\n" : "tasks:\n");
   for (std::size_t i = 0; i < run.log.size(); ++i) {
     const TaskRecord& r = run.log[i];
-    out << "  " << yamlutil::quoted(s.tasks[i].name)
-        << ": {release: " << yamlutil::formatNumber(s.tasks[i].release);
+    out << yamlutil::mappingKey("  ", s.tasks[i].name)
+        << " {release: " << yamlutil::formatNumber(s.tasks[i].release);
     if (r.robot >= 0) {
       out << ", robot: " << yamlutil::quoted(s.agents[r.robot].name)
           << ", assigned: " << yamlutil::formatNumber(r.assigned)

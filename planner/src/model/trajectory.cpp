@@ -1,8 +1,16 @@
 #include "wfsim/trajectory.hpp"
 
 #include <algorithm>
+#include <charconv>
 
 namespace wfsim {
+
+std::string beyondTimeRange(const std::string& what, double t) {
+  char text[32];
+  const auto [end, ec] = std::to_chars(text, text + sizeof text, t);
+  return what + " = " + std::string(text, ec == std::errc() ? end : text) +
+         " is beyond the model's time range (at most 1e9)";
+}
 
 Vec2 Trajectory::positionAt(double t) const {
   if (points.empty()) return Vec2::Zero();

@@ -40,10 +40,11 @@ long long frameCount(const Plan& plan, const RenderOptions& options);
 void renderStill(const Scenario& scenario, const Plan& plan, const sim::SimResult* contacts,
                  double t, const RenderOptions& options, const std::filesystem::path& png);
 
-// A video: an mp4 through ffmpeg (libx264, yuv420p) when `out` ends in .mp4, or PNG frames
-// frame_000000.png, ... when `out` is a folder (ends with '/' or exists as one; created if
-// needed). The mp4 is written to a temporary file and renamed on success. Throws
-// ToolError(..., kExitMissingTool) when ffmpeg is not on PATH, InputError on bad options.
+// A video: an mp4 through ffmpeg (libx264, yuv420p) when `out` ends in .mp4 or is a device, a
+// FIFO or "-", or PNG frames frame_000000.png, ... when `out` is a folder (ends with '/' or exists
+// as one; created if needed). The mp4 file is written to a temporary file and renamed on success;
+// a stream gets a fragmented mp4. Throws ToolError(..., kExitMissingTool) when ffmpeg is not on
+// PATH, InputError on bad options.
 RenderSummary renderVideo(const Scenario& scenario, const Plan& plan,
                           const sim::SimResult* contacts, const RenderOptions& options,
                           const std::filesystem::path& out);

@@ -1,0 +1,3 @@
+map: ''
+agents:
+  - {start: [0, 0], goal: [3, 2]}
