@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "wfsim/discrete_plan.hpp"
 #include "wfsim/errors.hpp"
+#include "wfsim/output_file.hpp"
 #include "wfsim/plan.hpp"
 
 namespace wfsim::cli {
@@ -58,6 +59,8 @@ void addConvertCommand(CLI::App& app, Registry& registry) {
                   "A discrete plan's scenario to write: agent<i> from its first cell to its last, "
                   "radius sqrt(2)/4");
   registry.add(sub, [opt] {
+    (void)outputTarget(opt->output);  // refused before reading anything
+    if (!opt->scenarioOut.empty()) (void)outputTarget(opt->scenarioOut);
     std::ostringstream text;
     if (isPlanYaml(opt->input)) {
       const std::string to = opt->to.empty() ? "text" : opt->to;
@@ -94,7 +97,7 @@ void addConvertCommand(CLI::App& app, Registry& registry) {
                       algo ? "wfsim-" + std::get<std::string>(*algo) : "wfsim",
                       1e3 * plan.stats.number("runtime"));
       }
-      writeFileAtomically(opt->output, text.str());
+      writeOutputFile(opt->output, text.str());
       std::cout << "wrote " << opt->output << ": " << cells.paths.size() << " agents, "
                 << (to == "text" ? "the common text" : "lacam3's log") << "\n";
       return static_cast<int>(kExitOk);
@@ -122,9 +125,9 @@ void addConvertCommand(CLI::App& app, Registry& registry) {
       if (!opt->scenarioOut.empty()) {
         std::ostringstream scenarioText;
         writeScenarioYaml(scenarioText, s);
-        writeFileAtomically(opt->scenarioOut, scenarioText.str());
+        writeOutputFile(opt->scenarioOut, scenarioText.str());
       }
-      writeFileAtomically(opt->output, planText.str());
+      writeOutputFile(opt->output, planText.str());
       std::cout << "wrote " << opt->output << ": " << s.agents.size() << " agents, flowtime "
                 << plan.stats.number("flowtime") << ", makespan " << plan.stats.number("makespan")
                 << (opt->scenarioOut.empty() ? "" : "; scenario " + opt->scenarioOut) << "\n";
@@ -139,7 +142,7 @@ void addConvertCommand(CLI::App& app, Registry& registry) {
       writeLacamLog(text, cells, map, std::filesystem::path(opt->map).filename().string(),
                     "imported", 0.0);
     }
-    writeFileAtomically(opt->output, text.str());
+    writeOutputFile(opt->output, text.str());
     std::cout << "wrote " << opt->output << ": " << cells.paths.size() << " agents\n";
     return static_cast<int>(kExitOk);
   });
