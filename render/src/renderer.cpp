@@ -1,8 +1,11 @@
 #include "wfsim/render/renderer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <vector>
 
 #include "async_writer.hpp"
 #include "video_encoder.hpp"
@@ -20,6 +23,32 @@ constexpr double kLogEvery = 5.0;  // seconds between progress log lines off a t
 
 double endOf(const Plan& plan, const RenderOptions& o) {
   return o.to < 0.0 ? planEndTime(plan) : o.to;
+}
+
+}  // namespace
+
+namespace {
+
+// frame_NNNNNN.png, as the folder sink names them.
+bool isFrameName(const std::string& f) {
+  return f.size() == 16 && f.compare(0, 6, "frame_") == 0 && f.compare(12, 4, ".png") == 0 &&
+         std::all_of(f.begin() + 6, f.begin() + 12, [](char c) { return c >= '0' && c <= '9'; });
+}
+
+void startFrameFolder(const std::filesystem::path& out, long long frames) {
+  std::error_code ec;
+  std::vector<std::filesystem::path> stale;
+  for (const auto& entry : std::filesystem::directory_iterator(out, ec)) {
+    if (isFrameName(entry.path().filename().string())) stale.push_back(entry.path());
+  }
+  for (const auto& f : stale) {
+    if (!std::filesystem::remove(f, ec) && ec)
+      throw InputError(f.string(), "cannot remove an earlier render's frame: " + ec.message());
+  }
+  std::ofstream marker(out / kIncompleteMarker, std::ios::trunc);
+  marker << "wfsim render: the frames in this folder are incomplete (" << frames
+         << " are to come); this file is removed when the last one is written\n";
+  if (!marker) throw InputError(out.string(), "cannot write in the folder");
 }
 
 }  // namespace
@@ -73,6 +102,10 @@ RenderSummary renderVideo(const Scenario& scenario, const Plan& plan,
     std::error_code ec;
     std::filesystem::create_directories(out, ec);
     if (ec) throw InputError(out.string(), "cannot create the folder: " + ec.message());
+    // An earlier render's frames would mix with these (a shorter run would keep its tail), and
+    // until the last frame is written the folder says it is incomplete: the marker stays when
+    // the render is interrupted.
+    startFrameFolder(out, frames);
     sink = [out, width, height, k = 0LL](const std::uint8_t* pixels) mutable {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%06lld.png", k++);
@@ -92,6 +125,7 @@ RenderSummary renderVideo(const Scenario& scenario, const Plan& plan,
   }
   writer.finish();
   if (encoder) encoder->finish();
+  if (folder) std::filesystem::remove(out / kIncompleteMarker);
   bar.finish();
   RenderSummary summary;
   summary.frames = frames;

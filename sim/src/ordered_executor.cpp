@@ -14,9 +14,34 @@ constexpr int kMaxEventsPerStep = 100000;
 constexpr double kProfileShare = 0.75;
 // A body this close to its resting reference has caught up with it.
 constexpr double kCaughtUp = 1e-3;
+// The executed motion is written as pieces, exact to this (cells of progress): 1e4 times the
+// rounding of a progress of a few hundred cells, and 1e-4 of the depth a held follower keeps in
+// hand (kContactTolerance - kOrderTolerance), so that the file validates as the motion did.
+constexpr double kMergeTolerance = 1e-10;
 
-bool sameSlope(double a, double b) {
-  return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(a));
+// Whether the path turns (or goes back) at its vertex q, 0 < q < segments().
+bool turnsAt(const ProgressPath& path, int q) {
+  const Vec2 in = path.vertex(q) - path.vertex(q - 1), out = path.vertex(q + 1) - path.vertex(q);
+  return std::abs(in.x() * out.y() - in.y() * out.x()) > 1e-9 * in.norm() * out.norm() ||
+         in.dot(out) <= 0.0;
+}
+
+// The highest speed for the coming step of length dt from which a robot can still slow down, by
+// at most dv a step, to at most w within the distance D ahead. The body drives one velocity a
+// step, so this is exact in discrete time, not the continuous v^2 / 2a (which a body sampled at
+// the step rate overshoots by about a dt^2): the steps at speeds u, u - dv, u - 2 dv, ... above w
+// must all end within D, that is dt * (n w + dv n (n + 1) / 2) <= D with n of them in full.
+double brakingSpeed(double D, double w, double dv, double dt) {
+  if (!(D > 0.0)) return w;
+  const double room = D / dt;
+  auto fits = [&](double n) { return n * w + dv * n * (n + 1.0) / 2.0 <= room; };
+  if (!fits(1.0)) return std::max(w, room);  // within one step (also without a limit, dv = inf)
+  const double b = w + 0.5 * dv;
+  double n = std::floor((std::sqrt(b * b + 2.0 * dv * room) - b) / dv);
+  // The root is off by rounding only (and beyond 2^53 steps, n + 1 is n).
+  for (int k = 0; k < 3 && n > 1.0 && !fits(n); ++k) n -= 1.0;
+  for (int k = 0; k < 3 && fits(n + 1.0); ++k) n += 1.0;
+  return std::max(w, (room + dv * n * (n + 1.0) / 2.0) / (n + 1.0));
 }
 
 }  // namespace
@@ -35,11 +60,10 @@ OrderedExecutor::OrderedExecutor(const DependencyGraph& graph,
     std::stable_sort(d.delays.begin(), d.delays.end(),
                      [](const Delay& a, const Delay& b) { return a.at < b.at; });
     own_.push_back(d.factor == 1.0 ? graph.planned(i) : graph.planned(i).scaled(d.factor));
-    knots_[i].push_back({0.0, 0.0});
+    knots_[i].knots.push_back({0.0, 0.0});
     position_.push_back(graph.path(i).position(0.0));
   }
   positionHint_.assign(n, 0);
-  knotHint_.assign(n, 0);
   knotPending_.assign(n, 0);
   done_ = true;
   for (int i = 0; i < n; ++i) done_ = done_ && reached(i);
@@ -211,17 +235,24 @@ void OrderedExecutor::advanceProfile(int i, Robot& r, double t0, double t1, doub
   const double end = path.length(), dt = t1 - t0;
   // The reference keeps a margin of the body's limits, so that the body can also correct its
   // error while it follows.
-  const double accel = limits_.maxAccel > 0.0 ? kProfileShare * limits_.maxAccel : kInfinity;
+  const double dv = limits_.maxAccel > 0.0 ? kProfileShare * limits_.maxAccel * dt : kInfinity;
   const double vmax = limits_.maxSpeed > 0.0 ? kProfileShare * limits_.maxSpeed : kInfinity;
   wanted = false;
   while (r.nextDelay < d.delays.size() && d.delays[r.nextDelay].at <= t0) {
     const Delay& delay = d.delays[r.nextDelay++];
     if (delay.duration > 0.0) r.pausedUntil = std::max(r.pausedUntil, delay.at) + delay.duration;
   }
+  if (r.halting) {
+    // Arrived at its stop last step: stands for this one, so that the velocity changes by at
+    // most dv a step even where the path turns.
+    r.halting = false;
+    r.rate = 0.0;
+    return;
+  }
   if (path.segments() == 0 || (r.s >= end && r.rate == 0.0)) return;
   const int m = path.segmentAt(r.s, r.segmentHint);
   const bool atVertex = r.s == path.start(m);
-  bool paused = t0 < r.pausedUntil;
+  const bool paused = t0 < r.pausedUntil;
   if (!paused && r.rate == 0.0) {
     // Stopped at a turn: move on once the body has caught up, or it would cut the corner.
     if (!wantsToLeave(i, r, t0) || slack > kCaughtUp) return;
@@ -237,52 +268,57 @@ void OrderedExecutor::advanceProfile(int i, Robot& r, double t0, double t1, doub
       }
     }
   }
-  // The next place the robot must stand still at: a turn, a stall to come, a wait of its
-  // schedule, its goal, or the dependencies' limit.
+  // The speed for this step: up by at most dv, and low enough to slow down in time, dv a step,
+  // for every place ahead with a lower speed: the next place the robot must stand still at (a
+  // turn, a stall to come, a wait of its schedule, its goal, or the dependencies' limit) and each
+  // vertex before it where the planned speed drops.
+  const double cruise = std::min(vmax, path.speed(m) / d.factor);
+  double speed = paused ? std::max(0.0, r.rate - dv) : std::min(r.rate + dv, cruise);
   double stop = end;
   for (int q = m + 1; q < path.segments(); ++q) {
-    const Vec2 in = path.vertex(q) - path.vertex(q - 1),
-               outDir = path.vertex(q + 1) - path.vertex(q);
-    const bool turn =
-        std::abs(in.x() * outDir.y() - in.y() * outDir.x()) > 1e-9 * in.norm() * outDir.norm() ||
-        in.dot(outDir) <= 0.0;
-    if (turn || (q >= r.nextStall && d.stalls[q] > 0.0) || own.depart(path.start(q)) > t1) {
+    if (turnsAt(path, q) || (q >= r.nextStall && d.stalls[q] > 0.0) ||
+        own.depart(path.start(q)) > t1) {
       stop = path.start(q);
       break;
     }
+    const double slower = std::min(vmax, path.speed(q) / d.factor);
+    if (slower < speed) speed = std::min(speed, brakingSpeed(path.start(q) - r.s, slower, dv, dt));
   }
   stop = std::min(stop, limit);
-  double rate;
-  if (paused) {
-    rate = std::max(0.0, r.rate - accel * dt);
-  } else {
-    const double cruise = std::min(vmax, path.speed(m) / d.factor);
-    const double brake = std::sqrt(2.0 * accel * std::max(0.0, stop - r.s));
-    rate = std::min({r.rate + accel * dt, cruise, brake});
+  speed = std::min(speed, brakingSpeed(stop - r.s, 0.0, dv, dt));
+  double s = std::min({r.s + speed * dt, own.at(t1, r.timeHint), end});
+  wanted = s > limit;
+  if (s >= stop) s = stop;
+  s = std::max(r.s, s);
+  r.rate = (s - r.s) / dt;  // what the body drives at over the step
+  r.halting = s >= stop && r.rate > 0.0;
+  r.s = s;
+  if (r.s >= end && r.arrival == 0.0) r.arrival = t1;
+}
+
+double OrderedExecutor::leastProfileTime(int i) const {
+  const ProgressPath& path = graph_.path(i);
+  const double accel = limits_.maxAccel > 0.0 ? kProfileShare * limits_.maxAccel : kInfinity;
+  const double vmax = limits_.maxSpeed > 0.0 ? kProfileShare * limits_.maxSpeed : kInfinity;
+  double total = 0.0, length = 0.0, fastest = 0.0;
+  for (int m = 0; m < path.segments(); ++m) {
+    length += path.start(m + 1) - path.start(m);
+    fastest = std::max(fastest, std::min(vmax, path.speed(m) / dist_[i].factor));
+    if (m + 1 < path.segments() && !turnsAt(path, m + 1)) continue;
+    // From rest to rest over the run: accelerating to the top speed and back, or half way.
+    const double v = std::min(fastest, std::sqrt(accel * length));
+    total += length / v + v / accel;
+    length = fastest = 0.0;
   }
-  double s = r.s + 0.5 * (r.rate + rate) * dt;
-  s = std::min({s, own.at(t1, r.timeHint), end});
-  if (!paused) {
-    if (s >= stop) {
-      wanted = stop == limit && limit < end && s > limit;
-      s = stop;
-      rate = 0.0;
-    }
-  }
-  r.s = std::max(r.s, s);
-  r.rate = rate;
-  if (r.s >= end) {
-    r.rate = 0.0;
-    if (r.arrival == 0.0) r.arrival = t1;
-  }
+  return total;
 }
 
 void OrderedExecutor::pushKnot(int i, double t, double s) {
-  mergeKnot(knots_[i], graph_.path(i), knotHint_[i], t, s);
+  mergeKnot(knots_[i], graph_.path(i), t, s);
 }
 
-void OrderedExecutor::mergeKnot(std::vector<Knot>& k, const ProgressPath& p, std::size_t& hint,
-                                double t, double s) {
+void OrderedExecutor::mergeKnot(KnotLog& log, const ProgressPath& p, double t, double s) {
+  std::vector<Knot>& k = log.knots;
   if (!k.empty() && k.back().t >= t) {
     k.back().s = s;
     return;
@@ -290,15 +326,27 @@ void OrderedExecutor::mergeKnot(std::vector<Knot>& k, const ProgressPath& p, std
   if (k.size() >= 2) {
     const Knot& a = k[k.size() - 2];
     const Knot& b = k.back();
-    // A robot standing still (most of them, most of the time) merges without a path lookup.
-    const bool still = a.s == b.s && b.s == s;
-    if (still || (sameSlope((b.s - a.s) / (b.t - a.t), (s - b.s) / (t - b.t)) &&
-                  !(p.segments() > 0 && p.start(p.segmentAt(b.s, hint)) == b.s))) {
+    // A robot standing still (most of them, most of the time) merges without a path lookup. A
+    // knot on a vertex of the path stays, so that every piece keeps to one segment.
+    if (a.s == b.s && b.s == s) {
       k.back() = {t, s};
       return;
     }
+    if (!(p.segments() > 0 && p.start(p.segmentAt(b.s, log.hint)) == b.s)) {
+      const double lo = std::max(log.lo, (b.s - kMergeTolerance - a.s) / (b.t - a.t));
+      const double hi = std::min(log.hi, (b.s + kMergeTolerance - a.s) / (b.t - a.t));
+      const double slope = (s - a.s) / (t - a.t);
+      if (lo <= slope && slope <= hi) {
+        k.back() = {t, s};
+        log.lo = lo;
+        log.hi = hi;
+        return;
+      }
+    }
   }
   k.push_back({t, s});
+  log.lo = -kInfinity;
+  log.hi = kInfinity;
 }
 
 void OrderedExecutor::recordHold(int robot, int leader, double from, double to, double lost) {
@@ -331,7 +379,7 @@ void OrderedExecutor::bindFollower(int j, double reach, const std::vector<double
         // Cheap first: a leader past its stretch binds nobody, and a dependency whose lowest
         // critical point lies beyond this step's motion cannot bind now (it counts for later).
         const ProgressPath& lp = graph_.path(d.leader);
-        if (robots_[d.leader].s > lp.start(lp.stretchVertex(d.leaderStretch + 1))) continue;
+        if (robots_[d.leader].s >= lp.start(lp.stretchVertex(d.leaderStretch + 1))) continue;
         double& low = minCritical_[idx];
         if (std::isnan(low)) low = graph_.criticalPoint(d, -kInfinity);
         if (low >= freeEnd) {
@@ -341,8 +389,12 @@ void OrderedExecutor::bindFollower(int j, double reach, const std::vector<double
       }
       // A body off its reference may be anywhere within its slack of it.
       const double margin = slackOf(d.leader) + slackOf(j);
-      const double c =
-          graph_.criticalPoint(d, robots_[d.leader].s - slackOf(d.leader), margin) - slackOf(j);
+      const double leader = robots_[d.leader].s - slackOf(d.leader);
+      double c = graph_.criticalPoint(d, leader, margin) - slackOf(j);
+      // A robot the limit stops is let on to where the plan has it when the leader is there: so
+      // a stopped robot is never earlier in the plan's time than its leader, and holds form no
+      // cycle. (Only a plan passing within kOrderTolerance puts that beyond the limit.)
+      if (c <= s) c = std::max(c, graph_.plannedFollower(d, leader) - slackOf(j));
       lower = std::min(lower, c);
       if (c < bound) {
         bound = c;
@@ -530,11 +582,11 @@ std::vector<Trajectory> OrderedExecutor::executed() const {
   std::vector<Trajectory> out(graph_.robots());
   for (int i = 0; i < graph_.robots(); ++i) {
     // The knot at the end of the last step, which a robot on its plan has not pushed.
-    std::vector<Knot> knots = knots_[i];
-    std::size_t hint = knotHint_[i];
-    if (knotPending_[i]) mergeKnot(knots, graph_.path(i), hint, lastTime_, robots_[i].s);
+    KnotLog log = knots_[i];
+    if (knotPending_[i]) mergeKnot(log, graph_.path(i), lastTime_, robots_[i].s);
     std::size_t at = 0;
-    for (const Knot& k : knots) out[i].points.push_back({k.t, graph_.path(i).position(k.s, at)});
+    for (const Knot& k : log.knots)
+      out[i].points.push_back({k.t, graph_.path(i).position(k.s, at)});
   }
   return out;
 }

@@ -9,6 +9,15 @@
 // leader behind the plan bounds its followers by the critical point of its progress at the
 // start of the step, which only grows during the step. So an undisturbed run reproduces the plan,
 // and a disturbed one never brings two discs closer than the dependencies' tolerance.
+//
+// No deadlock: a robot a limit stops may still go as far as the plan has it when its leader is
+// where the leader stands (DependencyGraph::plannedFollower), so a stopped robot is never earlier
+// in the plan's time than the robot it waits for, and the holds cannot close a cycle.
+//
+// Physical mode with limits: the reference moves one speed a step, as the body does, changing it
+// by at most 0.75 of the body's acceleration a step and always slow enough to stop, that way, at
+// its next stop (a turn, a stall, a wait, the goal or the dependencies' limit), so the body,
+// which follows it step for step, stops there too.
 
 #include <vector>
 
@@ -41,8 +50,13 @@ class OrderedExecutor {
   Vec2 position(int robot) const { return position_[robot]; }
   // Every robot at its goal and at rest.
   bool done() const { return done_; }
-  // No robot has moved for `quiet` seconds while none was stalled or waiting for its schedule.
+  // No robot has moved for kStuckSeconds while none was stalled or waiting for its schedule.
+  static constexpr double kStuckSeconds = 30.0;
   bool stuck() const { return stuckFor_ > kStuckSeconds; }
+
+  // Physical mode with limits: the least time robot i's reference needs for its path, from rest
+  // to rest on every run between turns (waits, stalls and holds only add to it).
+  double leastProfileTime(int i) const;
 
   std::vector<Trajectory> executed() const;
   const std::vector<HoldRecord>& holds() const { return holds_; }
@@ -51,14 +65,14 @@ class OrderedExecutor {
   bool reached(int robot) const;
 
  private:
-  static constexpr double kStuckSeconds = 30.0;
   struct Knot {
     double t;
     double s;
   };
   struct Robot {
     double s = 0.0;
-    double rate = 0.0;  // physical profile: progress speed
+    double rate = 0.0;     // physical profile: the progress speed over the last step
+    bool halting = false;  // physical profile: arrived at a stop, stands for one step
     double pausedUntil = -kInfinity;
     int nextStall = 0;  // the first segment whose stall is still to come
     std::size_t nextDelay = 0;
@@ -90,8 +104,15 @@ class OrderedExecutor {
   // progress and `reach` whose leaders lag; with `cached` also the cache for later steps.
   void bindFollower(int j, double reach, const std::vector<double>& slack, bool cached);
   void pushKnot(int i, double t, double s);
-  static void mergeKnot(std::vector<Knot>& knots, const ProgressPath& path, std::size_t& hint,
-                        double t, double s);
+  // A robot's executed motion as knots (t, s), linear between them. A knot is dropped when the
+  // piece through its neighbours passes within kMergeTolerance of it and of the knots dropped
+  // before it: [lo, hi] are the slopes from the last piece's first knot that do.
+  struct KnotLog {
+    std::vector<Knot> knots;
+    std::size_t hint = 0;  // cursor into the path
+    double lo = -kInfinity, hi = kInfinity;
+  };
+  static void mergeKnot(KnotLog& log, const ProgressPath& path, double t, double s);
   // Robot was held by leader over [from, to] and lost `lost` seconds of driving by it.
   void recordHold(int robot, int leader, double from, double to, double lost);
 
@@ -100,7 +121,7 @@ class OrderedExecutor {
   std::vector<PlannedProgress> own_;  // each robot's own schedule (slowed down when drawn)
   Limits limits_;
   std::vector<Robot> robots_;
-  std::vector<std::vector<Knot>> knots_;
+  std::vector<KnotLog> knots_;
   std::vector<HoldRecord> holds_;
   std::vector<int> openHold_;  // per robot: index into holds_ of a hold ending now, or -1
   double stuckFor_ = 0.0;
@@ -114,7 +135,7 @@ class OrderedExecutor {
   std::vector<char> driving_;      // or from advanceDriving
   std::vector<char> knotPending_;  // its knot at the end of the last step is still to push
   std::vector<Vec2> position_;
-  std::vector<std::size_t> positionHint_, knotHint_;
+  std::vector<std::size_t> positionHint_;
   bool done_ = false;
   double lastTime_ = 0.0;  // the end of the last step
   // The followers of each robot (any of its dependencies): followers_[followerStart_[i] ..

@@ -36,6 +36,31 @@ void checkOptions(const SimOptions& o) {
     throw InputError("--tolerance", "the tolerance must be a number in [0, 1)");
 }
 
+// Box2D moves a body at most b2_maxTranslation (2 cells) a step: a faster command is clipped, and
+// the body falls behind its reference.
+constexpr double kMaxCellsPerStep = 2.0;
+
+// A figure of a message, in the shortest %g form.
+std::string figure(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+void checkStepRate(const Scenario& s, const SimOptions& o) {
+  // A physical body catches up at up to kCatchUpSpeedFactor times its speed.
+  const double factor = o.mode == Mode::kPhysical ? kCatchUpSpeedFactor : 1.0;
+  for (const Agent& a : s.agents) {
+    const double cells = a.speed * factor / o.hz;
+    if (!(cells > kMaxCellsPerStep)) continue;
+    throw InputError("--hz",
+                     "at " + figure(o.hz) + " Hz agent '" + a.name + "' (speed " + figure(a.speed) +
+                         ") may move " + figure(cells) + " cells a step, more than the " +
+                         figure(kMaxCellsPerStep) + " Box2D moves a body; use --hz " +
+                         figure(std::ceil(a.speed * factor / kMaxCellsPerStep)) + " or more");
+  }
+}
+
 void checkSchedule(const Scenario& s, const Plan& plan) {
   if (plan.schedule.size() != s.agents.size()) {
     throw InputError("plan", "the schedule has " + std::to_string(plan.schedule.size()) +
@@ -98,6 +123,28 @@ std::vector<RobotDisturbance> disturbancesOf(const Plan& plan, const SimOptions&
   return out;
 }
 
+double horizonOf(const Plan& plan) {
+  double horizon = 0.0;
+  for (const AgentPlan& a : plan.schedule) horizon = std::max(horizon, a.trajectory.endTime());
+  return horizon;
+}
+
+// The steps a run lasting `horizon` seconds needs; throws InputError naming the step limit when
+// they are more than it allows.
+long long stepsNeeded(double horizon, const SimOptions& o) {
+  // Compared as a double first: a delay of 1e17 s would overflow the integer step count.
+  const double needed = std::ceil(horizon * o.hz - 1e-9);
+  const long long steps =
+      needed < 9e18 ? static_cast<long long>(needed) : std::numeric_limits<long long>::max() - 1;
+  if (!(needed + 1 <= static_cast<double>(o.maxSteps))) {
+    throw InputError("plan", "lasting " + std::to_string(horizon) + " s it needs " +
+                                 std::to_string(steps) + " steps, more than the limit of " +
+                                 std::to_string(o.maxSteps) +
+                                 " (lower --hz, or raise --max-steps)");
+  }
+  return steps;
+}
+
 void checkExecution(const SimOptions& o) {
   for (const auto& [value, flag] :
        {std::pair{o.maxAccel, "--max-accel"}, {o.maxSpeed, "--max-speed"}}) {
@@ -117,6 +164,7 @@ void checkSimOptions(const SimOptions& options) {
 
 SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions& options) {
   checkSimOptions(options);
+  checkStepRate(scenario, options);
   checkSchedule(scenario, plan);
   const auto clockStart = std::chrono::steady_clock::now();
   const std::clock_t cpuStart = std::clock();
@@ -135,28 +183,25 @@ SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions&
   std::vector<Vec2> prev(n), cur(n), target(n), velocity(n, Vec2::Zero());
   std::vector<double> slack;
   if (ordered) {
+    // A robot never runs ahead of its own schedule with its faults, so the run lasts at least as
+    // long as the timed one (and as its reference takes to drive within the limits): refused up
+    // front as there.
+    double horizon = horizonOf(applyFaults(plan, options));
+    stepsNeeded(horizon, options);
     graph.emplace(scenario, plan);
     result.dependencies = static_cast<long long>(graph->dependencies().size());
     result.graphBuildTime = graph->buildSeconds();
-    executor.emplace(*graph, disturbancesOf(plan, options),
-                     Limits{options.maxAccel, options.maxSpeed});
+    const Limits limits{options.maxAccel, options.maxSpeed};
+    executor.emplace(*graph, disturbancesOf(plan, options), limits);
+    if (limits.active()) {
+      for (int i = 0; i < n; ++i) horizon = std::max(horizon, executor->leastProfileTime(i));
+      stepsNeeded(horizon, options);
+    }
     for (int i = 0; i < n; ++i) prev[i] = target[i] = executor->position(i);
     if (options.mode == Mode::kPhysical) slack.assign(n, 0.0);
   } else {
     executed = applyFaults(plan, options);
-    double horizon = 0.0;
-    for (const AgentPlan& a : executed.schedule)
-      horizon = std::max(horizon, a.trajectory.endTime());
-    // Compared as a double first: a delay of 1e17 s would overflow the integer step count.
-    const double stepsNeeded = std::ceil(horizon * options.hz - 1e-9);
-    steps = stepsNeeded < 9e18 ? static_cast<long long>(stepsNeeded)
-                               : std::numeric_limits<long long>::max() - 1;
-    if (!(stepsNeeded + 1 <= static_cast<double>(options.maxSteps))) {
-      throw InputError("plan", "lasting " + std::to_string(horizon) + " s it needs " +
-                                   std::to_string(steps) + " steps, more than the limit of " +
-                                   std::to_string(options.maxSteps) +
-                                   " (lower --hz, or raise --max-steps)");
-    }
+    steps = stepsNeeded(horizonOf(executed), options);
     for (int i = 0; i < n; ++i) {
       refs.emplace_back(executed.schedule[i].trajectory);
       prev[i] = target[i] = refs[i].at(0.0);
@@ -252,16 +297,23 @@ SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions&
   result.execution = options.execution;
   result.maxAccel = options.maxAccel;
   result.maxSpeed = options.maxSpeed;
+  result.scenarioDigest = resultDigest(scenario);
+  result.planDigest = resultDigest(plan);
   result.plannedFlowtime = flowtimeOf(plan);
   result.plannedMakespan = makespanOf(plan);
   result.agents.resize(n);
-  if (ordered) result.executed = executor->executed();
+  if (ordered) {
+    result.executed = executor->executed();
+    if (!executor->done())
+      result.unfinished = executor->stuck() ? Unfinished::kStuck : Unfinished::kStepLimit;
+  }
   for (int i = 0; i < n; ++i) {
     AgentOutcome& a = result.agents[i];
     a.plannedArrival = plan.schedule[i].trajectory.arrivalTime();
     if (ordered) {
       a.reached = executor->reached(i);
-      a.arrival = executor->arrival(i);
+      // Short of its goal: when it came to rest, as its executed motion says.
+      a.arrival = a.reached ? executor->arrival(i) : result.executed[i].arrivalTime();
       a.held = executor->heldTime(i);
     } else {
       a.arrival = executed.schedule[i].trajectory.arrivalTime();
@@ -273,6 +325,19 @@ SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions&
   }
   if (ordered) result.holds = executor->holds();
   return result;
+}
+
+std::string unfinishedMessage(const SimResult& r, long long maxSteps) {
+  int short_ = 0;
+  for (const AgentOutcome& a : r.agents) short_ += a.reached ? 0 : 1;
+  const std::string left = std::to_string(short_) + " of " + std::to_string(r.agents.size()) +
+                           " robots short of their goals";
+  if (r.unfinished == Unfinished::kStepLimit)
+    return "the run did not finish: it reached the step limit of " + std::to_string(maxSteps) +
+           " (--max-steps) at t = " + figure(r.simulatedTime) + " s with " + left;
+  return "the run did not finish: no robot moved for " + figure(OrderedExecutor::kStuckSeconds) +
+         " s of simulated time (the holds deadlocked) at t = " + figure(r.simulatedTime) +
+         " s with " + left;
 }
 
 Plan executedReference(const Plan& plan, const SimResult& result) {

@@ -45,7 +45,8 @@ TEST(BenchCli, BadFlagsGiveOneLineAndExitTwo) {
       // The execution flags: simulate's forms and messages.
       {base + " --seeds 1 --execution ordered" + out, "--execution: executes the plans"},
       {base + " --seeds 1 --simulate --execution sideways" + out, "--execution: 'sideways'"},
-      {base + " --seeds 1 --simulate --stalls 0.1:1:5" + out, "--stalls: '0.1:1' is not of"},
+      {base + " --seeds 1 --simulate --stalls 0.1:1:5" + out,
+       "--stalls: '0.1:1:5' is not of the form P:DMIN:DMAX:SEED (3 fields, not 4)"},
       {base + " --seeds 1 --simulate --stalls 1.5:1:5:1" + out, "--stalls: the probability"},
       {base + " --seeds 1 --simulate --stalls 0.1:1:inf:1" + out, "--stalls: the longest"},
       {base + " --seeds 1 --simulate --stalls 0.1:1:5:1,0.10:1:5:1" + out,

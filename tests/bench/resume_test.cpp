@@ -68,6 +68,28 @@ TEST(BenchResume, ResumeRunsOnlyTheMissingRowsAndDropsATornLine) {
   EXPECT_EQ(testing::readText(out).back(), '\n');
 }
 
+// Issue 33, 6: a second bench process on the same output is refused while the first holds it
+// (both would have written every row), and a file holding a run twice is refused on resume.
+TEST(BenchResume, ASecondProcessAndARepeatedRowAreRefused) {
+  testing::TempDir dir;
+  const std::string out = (dir / "r.csv").string();
+  // flock(1) takes the lock bench takes, for as long as its command runs.
+  const auto locked = testing::runCommand("flock '" + out + "' " + testing::wfsimBinary() + " " +
+                                          kResumeSweep + " -o '" + out + "'");
+  EXPECT_EQ(locked.exitCode, 2) << locked.out;
+  EXPECT_NE(locked.out.find(out + ": is being written by another bench process"), std::string::npos)
+      << locked.out;
+  ASSERT_EQ(runWfsim(std::string(kResumeSweep) + " -o " + out).exitCode, 0);
+  const std::string text = testing::readText(out);
+  const std::size_t second = text.find('\n') + 1, third = text.find('\n', second) + 1;
+  testing::writeText(out, text + text.substr(second, third - second));
+  const auto again = runWfsim(std::string(kResumeSweep) + " -o " + out);
+  EXPECT_EQ(again.exitCode, 2) << again.out;
+  EXPECT_NE(again.out.find(":" + std::to_string(kResumeRuns + 2) + ": repeats the run of line 2"),
+            std::string::npos)
+      << again.out;
+}
+
 // A file torn inside its header is started afresh.
 TEST(BenchResume, TornHeaderStartsAfresh) {
   testing::TempDir dir;

@@ -418,5 +418,29 @@ TEST(Hardening, InterruptedRenderLeavesNoTemporary) {
   EXPECT_EQ(temporariesOf(dir.path(), "still.png"), 0);
 }
 
+// Issue 33, 6: a frames render interrupted part way leaves its folder marked incomplete.
+TEST(Hardening, InterruptedFramesRenderIsMarkedIncomplete) {
+  testing::TempDir dir;
+  for (const char* f : {"good.yaml", "ok.map", "plan-good.yaml"})
+    std::filesystem::copy(kBad / f, dir / f);
+  const std::string cmd =
+      "cd '" + dir.path().string() + "' && (" + testing::wfsimBinary() +
+      " render good.yaml plan-good.yaml --to 10000 --size 64x64 -o frames/ >/dev/null 2>&1 & "
+      "pid=$!; for i in $(seq 1 200); do test -e frames/frame_000002.png && break; sleep 0.05; "
+      "done; kill -INT $pid; wait $pid; echo exit $?)";
+  const auto r = testing::runCommand(cmd);
+  EXPECT_NE(r.out.find("exit 130"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "frames" / "frame_000002.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "frames" / "INCOMPLETE"));
+  // A finished render removes the mark, and the interrupted run's frames beyond its own.
+  const auto again =
+      testing::runWfsim("render good.yaml plan-good.yaml --to 1 --fps 2 --size 64x64 -o frames/",
+                        dir.path().string());
+  EXPECT_EQ(again.exitCode, 0) << again.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "frames" / "INCOMPLETE"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "frames" / "frame_000003.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "frames" / "frame_000002.png"));
+}
+
 }  // namespace
 }  // namespace wfsim

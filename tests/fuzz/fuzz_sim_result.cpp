@@ -45,7 +45,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     if (back.robotContacts != r.robotContacts || back.wallContacts != r.wallContacts ||
         back.contacts.size() != r.contacts.size() || back.delays.size() != r.delays.size() ||
-        back.slowdown.has_value() != r.slowdown.has_value() || back.steps != r.steps) {
+        back.slowdown.has_value() != r.slowdown.has_value() || back.steps != r.steps ||
+        back.unfinished != r.unfinished || back.scenarioDigest != r.scenarioDigest ||
+        back.planDigest != r.planDigest) {
       fuzz::roundTripBroken("the result's counts", "");
     }
     for (std::size_t i = 0; i < r.contacts.size(); ++i) {

@@ -10,12 +10,7 @@
 namespace wfsim::sim {
 namespace {
 
-SimOptions ordered(Mode mode = Mode::kDetect) {
-  SimOptions o;
-  o.execution = Execution::kOrdered;
-  o.mode = mode;
-  return o;
-}
+using testing::ordered;
 
 // Every executed trajectory keeps to its planned path: each executed waypoint lies on it.
 void expectOnPlannedPath(const Plan& plan, const Plan& executed) {
@@ -69,12 +64,7 @@ TEST(OrderedExecution, StalledCrossingHoldsInsteadOfColliding) {
 
 // An aisle one cell wide: the leader drives from x = 1, its follower one cell behind it.
 Scenario aisle() {
-  Scenario s = testing::openScenario(12, 3, {{{1, 1}, {11, 1}}, {{0, 1}, {10, 1}}});
-  for (int x = 0; x < 12; ++x) {
-    s.map.setBlocked({x, 0}, true);
-    s.map.setBlocked({x, 2}, true);
-  }
-  return s;
+  return testing::aisle(12, {{{1, 1}, {11, 1}}, {{0, 1}, {10, 1}}});
 }
 Plan aislePlan(const Scenario& s) {
   return testing::planOf(

@@ -140,7 +140,7 @@ TEST(DependencyGraph, IndexFindsWhatAllPairsFind) {
                 const ProgressPath& b = g.path(j);
                 const Vec2 a0 = a.vertex(a.stretchVertex(m)), a1 = a.vertex(a.stretchVertex(m + 1));
                 const Vec2 b0 = b.vertex(b.stretchVertex(k)), b1 = b.vertex(b.stretchVertex(k + 1));
-                const double reach = s.agents[i].radius + s.agents[j].radius - kOrderTolerance;
+                const double reach = s.agents[i].radius + s.agents[j].radius - kDependencyTolerance;
                 const double len = (b1 - b0).norm();
                 if (firstEntry(b0, (b1 - b0) / len, len, a0, a1, reach)) brute.insert({i, m, j, k});
               }

@@ -8,6 +8,7 @@
 
 #include "../run_planner.hpp"
 #include "../sim/sim_test_util.hpp"
+#include "wfsim/sim/simulator.hpp"
 #include "wfsim/wfi.hpp"
 
 namespace wfsim::testing {
@@ -23,6 +24,27 @@ inline Scenario twoCrossings() {
 inline Plan twoCrossingsPlan(const Scenario& s) {
   return planOf(s, {{{0, Vec2(0, 2)}, {0.5, Vec2(0, 2)}, {10.5, Vec2(10, 2)}},
                     {{0, Vec2(3, 0)}, {4, Vec2(3, 4)}, {8, Vec2(7, 4)}, {12, Vec2(7, 0)}}});
+}
+
+inline sim::SimOptions ordered(sim::Mode mode = sim::Mode::kDetect) {
+  sim::SimOptions o;
+  o.execution = sim::Execution::kOrdered;
+  o.mode = mode;
+  return o;
+}
+
+// An aisle one cell wide: row 1 of a width x 3 map, rows 0 and 2 blocked; the agents' starts and
+// goals in it, of radius `radius` (0: the default).
+inline Scenario aisle(int width, const std::vector<std::pair<Cell, Cell>>& ends,
+                      double radius = 0) {
+  Scenario s = openScenario(width, 3, ends);
+  for (int x = 0; x < width; ++x) {
+    s.map.setBlocked({x, 0}, true);
+    s.map.setBlocked({x, 2}, true);
+  }
+  if (radius > 0)
+    for (Agent& a : s.agents) a.radius = radius;
+  return s;
 }
 
 // Random well-formed instances on pillar maps, each planned by every one of `algos`: calls

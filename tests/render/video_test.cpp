@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "render_fixtures.hpp"
@@ -77,14 +78,20 @@ TEST(Video, Mp4HasTheFrameCountAndEvenSize) {
   EXPECT_EQ(files, 1);  // the temporary was renamed, nothing else left
 }
 
-TEST(Video, FolderGetsOnePngPerFrame) {
-  const Scenario s = testing::smallScenario();
-  const Plan p = testing::smallPlan();
+// Small frames, 4 a second from t = 6.
+RenderOptions folderOptions() {
   RenderOptions o;
   o.width = 161;
   o.height = 101;
   o.fps = 4;
   o.from = 6.0;
+  return o;
+}
+
+TEST(Video, FolderGetsOnePngPerFrame) {
+  const Scenario s = testing::smallScenario();
+  const Plan p = testing::smallPlan();
+  const RenderOptions o = folderOptions();
   testing::TempDir dir;
   const RenderSummary r = renderVideo(s, p, nullptr, o, (dir / "frames").string() + "/");
   EXPECT_EQ(r.frames, 5);  // 6.0, 6.25, ..., 7.0
@@ -96,6 +103,28 @@ TEST(Video, FolderGetsOnePngPerFrame) {
   const Image last = readPng(dir / "frames" / "frame_000004.png");
   EXPECT_EQ(last.width, 161);
   EXPECT_EQ(last.height, 101);
+}
+
+// Issue 33, 6: rendering into a folder of an earlier, longer render left its last frames in it;
+// the folder says it is incomplete until the last frame is written (an interrupted render leaves
+// the mark: Hardening.InterruptedFramesRenderIsMarkedIncomplete).
+TEST(Video, FolderDropsAnEarlierRendersFramesAndIsMarkedUntilComplete) {
+  const Scenario s = testing::smallScenario();
+  const Plan p = testing::smallPlan();
+  RenderOptions o = folderOptions();
+  testing::TempDir dir;
+  const auto frames = dir / "frames";
+  std::filesystem::create_directories(frames);
+  for (const char* f : {"frame_000004.png", "frame_000009.png", "notes.txt"})
+    testing::writeText(frames / f, "an earlier run's");
+  testing::writeText(frames / kIncompleteMarker, "an interrupted run's");
+  o.to = 6.5;
+  EXPECT_EQ(renderVideo(s, p, nullptr, o, frames).frames, 3);
+  std::set<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(frames))
+    names.insert(e.path().filename().string());
+  EXPECT_EQ(names, (std::set<std::string>{"frame_000000.png", "frame_000001.png",
+                                          "frame_000002.png", "notes.txt"}));
 }
 
 TEST(Video, OtherOutputNamesAreRefused) {

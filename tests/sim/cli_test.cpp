@@ -122,5 +122,41 @@ TEST_F(SimulateCli, BadInputIsOneLineAndExitTwo) {
   EXPECT_EQ(unwritable.exitCode, kExitBadInput) << unwritable.out;
 }
 
+// Issue 33, 4: an ordered run that reaches the step limit (its holds make it longer than the
+// schedule the up-front bound counts) exits 7, and says so; its result and executed plan are
+// still written, the plan's statistics those of its schedule.
+TEST(SimulateUnfinished, ExitsSevenAndItsExecutedPlanAgreesWithItsSchedule) {
+  const auto bad = testing::sourceDir() / "tests" / "data" / "bad";
+  testing::TempDir dir;
+  const std::string files = "simulate '" + (bad / "good.yaml").string() + "' '" +
+                            (bad / "plan-good.yaml").string() + "' --execution ordered ";
+  // agent1 stops at t = 1 for 3 s; agent0, held behind it, arrives at 8.1 s, one step after the
+  // 8 s of agent1's own schedule, which the bound of 81 steps at 10 Hz admits.
+  const std::string run = files + "--delay agent1:1:3 --hz 10 --executed-plan '" +
+                          (dir / "ex.yaml").string() + "' -o '" + (dir / "r.yaml").string() + "'";
+  const auto r = runWfsim(run + " --max-steps 81");
+  EXPECT_EQ(r.exitCode, kExitUnfinished) << r.out;
+  EXPECT_NE(r.out.find("wfsim: the run did not finish: it reached the step limit of 81 "
+                       "(--max-steps) at t = 8 s with 1 of 2 robots short of their goals"),
+            std::string::npos)
+      << r.out;
+  const SimResult result = readSimResultFile(dir / "r.yaml", loadScenario(bad / "good.yaml"));
+  EXPECT_EQ(result.unfinished, Unfinished::kStepLimit);
+  EXPECT_FALSE(result.allReached);
+  // The executed plan: its statistics agree with its schedule (validate warns of none), and it
+  // is refused only for the robot short of its goal.
+  const auto v = runWfsim("validate '" + (bad / "good.yaml").string() + "' '" +
+                          (dir / "ex.yaml").string() + "'");
+  EXPECT_EQ(v.exitCode, kExitConflict) << v.out;
+  EXPECT_NE(v.out.find("agent 'agent0' ends at"), std::string::npos) << v.out;
+  EXPECT_EQ(v.out.find("statistics"), std::string::npos) << v.out;
+  const Plan executed = readPlanFile(dir / "ex.yaml");
+  EXPECT_EQ(executed.stats.number("flowtime"), flowtimeOf(executed));
+  EXPECT_EQ(executed.stats.number("makespan"), makespanOf(executed));
+  EXPECT_EQ(result.executedFlowtime, flowtimeOf(executed));
+  // With room for the holds it finishes.
+  EXPECT_EQ(runWfsim(run + " --max-steps 82").exitCode, kExitOk);
+}
+
 }  // namespace
 }  // namespace wfsim::sim

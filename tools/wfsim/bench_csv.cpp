@@ -1,6 +1,7 @@
 #include "bench_csv.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <charconv>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <optional>
 
 #include "wfsim/errors.hpp"
@@ -240,6 +242,7 @@ ExistingOutput scanOutput(
   std::string line;
   std::uintmax_t offset = 0;
   int lineNo = 0;
+  std::map<std::string, int> lineOf;  // each run's row
   while (std::getline(in, line)) {
     ++lineNo;
     if (in.eof()) {  // no newline: the torn end of an interrupted write
@@ -261,7 +264,13 @@ ExistingOutput scanOutput(
             where + ":" + std::to_string(lineNo),
             "has " + std::to_string(f.size()) + " fields, expected " + std::to_string(fieldCount));
       }
-      out.done.insert(idOf(f, where + ":" + std::to_string(lineNo)));
+      const std::string id = idOf(f, where + ":" + std::to_string(lineNo));
+      if (const auto [it, fresh] = lineOf.emplace(id, lineNo); !fresh) {
+        throw InputError(where + ":" + std::to_string(lineNo),
+                         "repeats the run of line " + std::to_string(it->second) + " (" + id +
+                             "); keep one of the two rows");
+      }
+      out.done.insert(id);
     }
     offset = next;
   }
@@ -272,6 +281,19 @@ ExistingOutput scanOutput(
 CsvAppender::CsvAppender(const std::filesystem::path& path) : path_(path) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw InputError(path.string(), std::string("cannot open: ") + std::strerror(errno));
+  // Held until the appender closes: two processes appending the same runs would write every row
+  // twice.
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (error == EWOULDBLOCK) {
+      throw InputError(path.string(),
+                       "is being written by another bench process (wait for it to end, or write "
+                       "to another file)");
+    }
+    throw InputError(path.string(), std::string("cannot lock: ") + std::strerror(error));
+  }
 }
 
 CsvAppender::~CsvAppender() {

@@ -5,6 +5,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <set>
 
 #include "bench_checks.hpp"
@@ -172,10 +173,13 @@ int runLifelongBench(const LifelongSweep& sweep, const std::map<std::string, Loa
   }
   const std::vector<LifelongKey> all = lifelongRunList(sweep);
   ExistingOutput existing;
+  // Opened, and locked against a second bench process, before it is read.
+  std::optional<CsvAppender> output;
   if (!options.output.empty()) {
     if (fs::is_directory(options.output)) {
       throw InputError("-o", "'" + options.output.string() + "' is a folder");
     }
+    if (!options.list) output.emplace(options.output);
     existing = scanOutput(options.output, lifelongHeaderLine(), lifelongColumns().size(),
                           [](const std::vector<std::string>& f, const std::string& where) {
                             LifelongKey k;
@@ -207,8 +211,7 @@ int runLifelongBench(const LifelongSweep& sweep, const std::map<std::string, Loa
     fs::resize_file(options.output, existing.keepBytes);
     std::cerr << "bench: dropped the torn last line of " << options.output.string() << "\n";
   }
-  CsvAppender output(options.output);
-  if (!existing.hasHeader) output.append(lifelongHeaderLine());
+  if (!existing.hasHeader) output->append(lifelongHeaderLine());
   const std::size_t skipped = all.size() - todo.size();
   if (skipped > 0) {
     std::cerr << "bench: " << skipped << " of " << all.size() << " runs already in "
@@ -218,7 +221,7 @@ int runLifelongBench(const LifelongSweep& sweep, const std::map<std::string, Loa
   for (std::size_t i = 0; i < todo.size(); ++i) {
     const LifelongKey& k = todo[i];
     const LifelongRow row = runLifelongOne(k, maps.at(k.map), options.simulate);
-    output.append(formatLifelongRow(row));
+    output->append(formatLifelongRow(row));
     complete += row.complete;
     invalid += row.verdict != "valid";
     contacts += row.robotContacts.value_or(0) + row.wallContacts.value_or(0) > 0;

@@ -283,8 +283,11 @@ int runBench(const BenchOptions& opt) {
   const bool withExecution = !sweep.cases.empty();
 
   bench::ExistingOutput existing;
+  // Opened, and locked against a second bench process, before it is read.
+  std::optional<bench::CsvAppender> output;
   if (!opt.output.empty()) {
     if (fs::is_directory(opt.output)) throw InputError("-o", "'" + opt.output + "' is a folder");
+    if (!opt.list) output.emplace(opt.output);
     existing = bench::scanOutput(opt.output, withExecution);
   }
   // A run is to do when any of its rows is missing; only the missing cases are executed.
@@ -320,8 +323,7 @@ int runBench(const BenchOptions& opt) {
     fs::resize_file(opt.output, existing.keepBytes);
     std::cerr << "bench: dropped the torn last line of " << opt.output << "\n";
   }
-  bench::CsvAppender output(opt.output);
-  if (!existing.hasHeader) output.append(bench::headerLine(withExecution));
+  if (!existing.hasHeader) output->append(bench::headerLine(withExecution));
   const std::size_t skipped = rowsMine - rowsTodo;
   if (skipped > 0) {
     std::cerr << "bench: " << skipped << " of " << rowsMine << " runs already in " << opt.output
@@ -330,7 +332,7 @@ int runBench(const BenchOptions& opt) {
 
   bench::Progress progress(std::cerr, todo.size(), stderrIsTerminal());
   const bench::SweepTotals totals =
-      bench::runSweep(todo, maps, settings, opt.jobs, output, progress);
+      bench::runSweep(todo, maps, settings, opt.jobs, *output, progress);
   progress.close();
   std::cout << "bench: " << totals.runs << " runs (" << skipped << " skipped), " << totals.solved
             << " solved, " << totals.invalid << " invalid";

@@ -51,7 +51,13 @@ void addLifelongCommand(CLI::App& app, Registry& registry) {
                   "Every N tasks, print the mean planning time of the last N and the resident "
                   "memory to standard error")
       ->check(CLI::NonNegativeNumber);
-  registry.add(sub, [opt] {
+  registry.add(sub, [opt, sub] {
+    // Only the repair planners wait-adjust; the flag is refused rather than ignored.
+    if (sub->count("--delta") > 0 && opt->run.planner != "c-repair" &&
+        opt->run.planner != "aa-repair")
+      throw InputError("--delta", opt->run.planner +
+                                      " has no parameter delta (only c-repair and "
+                                      "aa-repair wait-adjust)");
     const Scenario s = loadInputScenario(opt->input);
     if (!s.lifelong) throw InputError(opt->input.scenario, "has no 'tasks' (not lifelong)");
     const WellFormedReport wfi = checkWellFormed(s);

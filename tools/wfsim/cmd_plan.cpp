@@ -24,7 +24,8 @@ constexpr ParamAlias kParamAliases[] = {
     {"--w", "w", "ECBS suboptimality factor (--param w=...)"},
     {"--reschedule", "reschedule", "SIPP re-prioritisation on failure (--param reschedule=...)"},
     {"--memory-limit", "memory_limit",
-     "ECBS: MiB its tables and constraint tree may hold, exit 6 beyond (--param memory_limit=...)"},
+     "ECBS, LaCAM: MiB their tables and search may hold, exit 6 beyond (--param "
+     "memory_limit=...)"},
 };
 
 void addPlanCommand(CLI::App& app, Registry& registry) {
@@ -79,9 +80,16 @@ void addPlanCommand(CLI::App& app, Registry& registry) {
         paramValuesFor(*planner, parseParamSettings(opt->params), false, opt->seed);
     for (std::size_t i = 0; i < std::size(kParamAliases); ++i) {
       const ParamAlias& alias = kParamAliases[i];
-      if (!opt->aliases[i].empty() && params.declares(alias.key)) {
-        params.set(alias.key, opt->aliases[i], alias.flag);
+      if (opt->aliases[i].empty()) continue;
+      // A flag the planner would not read is refused rather than ignored.
+      if (!params.declares(alias.key)) {
+        std::string known;
+        for (const ParamSpec& p : params.specs()) known += (known.empty() ? "" : ", ") + p.name;
+        throw InputError(alias.flag, opt->algo + " has no parameter " + alias.key + " (" +
+                                         (known.empty() ? "it takes none" : "it takes " + known) +
+                                         ")");
       }
+      params.set(alias.key, opt->aliases[i], alias.flag);
     }
     Evaluation result =
         runPlanner(*planner, s, params, opt->timeLimit > 0.0 ? opt->timeLimit : kInfinity);

@@ -52,7 +52,9 @@ void addSimulateCommand(CLI::App& app, Registry& registry) {
       ->check(CLI::Range(1.0, 1e5))
       ->capture_default_str();
   sub->add_option("--max-steps", opt->sim.maxSteps,
-                  "Most physics steps a run may take; a longer one is refused up front")
+                  "Most physics steps a run may take; a longer one is refused up front (exit 2; "
+                  "ordered: one whose schedule with its faults is longer), and an ordered run "
+                  "that reaches the limit ends unfinished (exit 7)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   sub->add_option("--mode", opt->mode,
@@ -141,11 +143,17 @@ void addSimulateCommand(CLI::App& app, Registry& registry) {
       Plan executed = sim::executedReference(plan, r);
       executed.stats = Statistics{};
       for (AgentPlan& a : executed.schedule) a.stats = Statistics{};
-      fillCommonStatistics(executed, s, "ordered-execution", r.allReached, r.wallTime);
+      // The figures of the schedule as executed, also when the run did not finish.
+      fillCommonStatistics(executed, s, "ordered-execution", true, r.wallTime);
+      executed.stats.set("solved", r.allReached);
       executed.source = planSourceOf(opt->input, s);
       writePlanFile(opt->executedPlan, executed);
     }
     std::cout << sim::summaryLine(r) << "\n";
+    if (r.unfinished != sim::Unfinished::kNo) {
+      std::cerr << "wfsim: " << sim::unfinishedMessage(r, o.maxSteps) << "\n";
+      return kExitUnfinished;
+    }
     const bool contact = r.robotContacts + r.wallContacts > 0;
     return opt->failOnContact && contact ? kExitConflict : kExitOk;
   });

@@ -81,6 +81,10 @@ ShownRun loadShownRun(const InputOptions& input, const std::string& simPath, std
   if (simPath.empty()) return run;
   run.result = sim::readSimResultFile(simPath, run.scenario);
   const sim::SimResult& r = *run.result;
+  // As simulate refuses a plan of another scenario: a result of another run is not drawn.
+  if (const std::string problem = sim::resultMismatch(r, run.scenario, run.plan); !problem.empty())
+    throw InputError(simPath, problem + ": not a run of " + input.scenario + " and " + input.plan +
+                                  " (simulate them again)");
   if (!r.delays.empty() || r.slowdown || r.stalls || !r.executed.empty()) {
     run.plan = sim::executedReference(run.plan, r);
     if (note) {

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <vector>
 
 #include "wfsim/errors.hpp"
 
@@ -43,14 +44,22 @@ std::uint64_t parseSeedField(const std::string& text, const std::string& flag,
 
 sim::Stalls parseStalls(const std::string& text) {
   const std::string flag = "--stalls", form = "P:DMIN:DMAX:SEED";
-  const std::size_t last = text.rfind(':');
-  if (last == std::string::npos || last == 0)
-    throw InputError(flag, "'" + text + "' is not of the form " + form);
-  const auto f = threeFields(text.substr(0, last), flag, form);
+  // Numbers only, so every colon separates: the whole value is named when the count is wrong.
+  std::vector<std::string> f{""};
+  for (const char c : text) {
+    if (c == ':')
+      f.emplace_back();
+    else
+      f.back() += c;
+  }
+  if (f.size() != 4) {
+    throw InputError(flag, "'" + text + "' is not of the form " + form + " (" +
+                               std::to_string(f.size()) + " fields, not 4)");
+  }
   sim::Stalls st{parseNumber<double>(f[0], flag, "the probability"),
                  parseNumber<double>(f[1], flag, "the shortest stall"),
                  parseNumber<double>(f[2], flag, "the longest stall"),
-                 parseNumber<std::uint64_t>(text.substr(last + 1), flag, "the seed")};
+                 parseNumber<std::uint64_t>(f[3], flag, "the seed")};
   if (!(st.probability >= 0.0 && st.probability <= 1.0))
     throw InputError(flag, "the probability " + f[0] + " must lie in [0, 1]");
   if (!(st.minDuration >= 0.0 && std::isfinite(st.minDuration)))

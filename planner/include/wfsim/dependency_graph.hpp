@@ -21,6 +21,11 @@ namespace wfsim {
 // dependency it gives, and a follower held at a critical point overlaps its leader by less than
 // kContactTolerance.
 inline constexpr double kOrderTolerance = 0.75 * kContactTolerance;
+// Two stretches depend on each other only where their discs can overlap deeper than the
+// validator allows. Shallower, no timing of the two makes a conflict; and a valid plan may pass
+// such a pair with both robots at its closest places at once, so ordering it (within
+// kOrderTolerance) would give dependencies both ways, a deadlock.
+inline constexpr double kDependencyTolerance = kContactTolerance;
 
 // A robot's path with the plan's waits removed: one straight segment per planned move; progress is
 // the arc length along it. Consecutive segments in one direction form a stretch, the unit of the
@@ -150,6 +155,14 @@ class DependencyGraph {
   // reach into the leader's remaining positions on the leader's segment. kInfinity when none.
   // `margin` widens the reach (bodies off their references).
   double criticalPoint(const Dependency& d, double leaderProgress, double margin = 0.0) const;
+  // Where the plan has the follower of d the last time it has the leader at leaderProgress. A
+  // hold never needs to keep the follower behind it: the plan (valid) passes the pair's region
+  // of overlap on the leader's side, so from there on the leader's remaining positions are
+  // within kContactTolerance at most. (The critical point lies beyond it unless the plan itself
+  // passes within kOrderTolerance.)
+  double plannedFollower(const Dependency& d, double leaderProgress) const {
+    return planned_[d.follower].at(planned_[d.leader].depart(leaderProgress));
+  }
 
  private:
   std::vector<ProgressPath> paths_;

@@ -14,6 +14,9 @@ enum ExitCode : int {
   kExitTimeLimit = 4,
   kExitMissingTool = 5,
   kExitMemoryLimit = 6,
+  // A simulation ended before every robot reached its goal (ordered execution: the holds
+  // deadlocked, or the step limit); its result and executed plan are still written.
+  kExitUnfinished = 7,
 };
 
 // Malformed or impossible input. what() is one line: "<where>: <problem>".

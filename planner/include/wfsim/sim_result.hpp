@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "wfsim/plan.hpp"
 #include "wfsim/scenario.hpp"
 #include "wfsim/trajectory.hpp"
 
@@ -20,6 +21,10 @@ enum class Mode { kDetect, kPhysical };
 // timed: every robot plays its schedule against the clock. ordered: robots keep the plan's order
 // of passage (the dependency graph) and are held instead of colliding.
 enum class Execution { kTimed, kOrdered };
+
+// Why an ordered run ended before every robot had reached its goal: no robot moved for
+// OrderedExecutor's stuck time (the holds deadlocked), or the step limit (--max-steps).
+enum class Unfinished { kNo, kStuck, kStepLimit };
 
 struct Delay {
   int agent = -1;  // scenario index
@@ -110,18 +115,36 @@ struct SimResult {
   double executedMakespan = 0.0;
   double heldTime = 0.0;  // summed over robots
   bool allReached = true;
+  Unfinished unfinished = Unfinished::kNo;
   long long dependencies = 0;   // ordered: size of the dependency graph
   double graphBuildTime = 0.0;  // seconds
   std::vector<HoldRecord> holds;
   // Ordered: the motion executed (detect mode) or the reference the bodies tracked (physical
   // mode), per robot in scenario order; empty for timed runs, whose motion is the faulted plan.
   std::vector<Trajectory> executed;
+  // What the run executed (resultDigest), so that render and view refuse a result of another
+  // scenario or plan; empty in files older than the record.
+  std::string scenarioDigest;
+  std::string planDigest;
 };
+
+// A fingerprint of everything of a scenario a run depends on (map, agents' names, ends, radii,
+// speeds) or of a plan's schedule (names and waypoints), as 16 hex digits: the same on every
+// machine.
+std::string resultDigest(const Scenario& scenario);
+std::string resultDigest(const Plan& plan);
+
+// The first reason `result` is not a run of this scenario and plan (its schedule in scenario
+// order), or empty: its digests, or for a file without them its agents' planned arrivals and
+// executed starts.
+std::string resultMismatch(const SimResult& result, const Scenario& scenario, const Plan& plan);
 
 inline constexpr std::size_t kMaxListedDisagreements = 100;
 
 std::string modeName(Mode mode);
 std::string executionName(Execution execution);
+// "stuck" or "step_limit" (empty for kNo), as the result file writes it.
+std::string unfinishedName(Unfinished unfinished);
 
 // The result file (README, "File formats"); agents are named as in `scenario`. The reader throws
 // InputError naming the file, line and field of the first problem.

@@ -266,7 +266,7 @@ DependencyGraph::DependencyGraph(const Scenario& scenario, const Plan& plan) {
           seen[gj] = gi;
           const Stretch& B = st[gj];
           const int j = B.robot;
-          const double reach = reach_[i] + reach_[j] - kOrderTolerance;
+          const double reach = reach_[i] + reach_[j] - kDependencyTolerance;
           const auto [sa, sb] = closestParameters(A.a0, A.a1 - A.a0, B.a0, B.a1 - B.a0);
           const Vec2 pa = A.a0 + (A.a1 - A.a0) * sa, pb = B.a0 + (B.a1 - B.a0) * sb;
           if (!((pa - pb).squaredNorm() < reach * reach)) continue;
@@ -343,7 +343,10 @@ double DependencyGraph::criticalPoint(const Dependency& d, double leaderProgress
   const ProgressPath& fp = paths_[d.follower];
   const int la = lp.stretchVertex(d.leaderStretch), lb = lp.stretchVertex(d.leaderStretch + 1);
   const int fa = fp.stretchVertex(d.followerStretch), fb = fp.stretchVertex(d.followerStretch + 1);
-  if (leaderProgress > lp.start(lb)) return kInfinity;
+  // On its stretch's end vertex the leader has left the stretch: the vertex is its next stretch's
+  // (whose dependencies hold the robots it leads there), or its goal; either way a valid plan
+  // keeps every robot this stretch leads within kContactTolerance of it there.
+  if (leaderProgress >= lp.start(lb)) return kInfinity;
   const Vec2 c0 = lp.position(std::max(leaderProgress, lp.start(la)));
   const Vec2 c1 = lp.vertex(lb);
   const double lenB = fp.start(fb) - fp.start(fa);

@@ -1,6 +1,8 @@
 #include "wfsim/sim_result.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -17,6 +19,105 @@ std::string modeName(Mode mode) {
 
 std::string executionName(Execution execution) {
   return execution == Execution::kTimed ? "timed" : "ordered";
+}
+
+std::string unfinishedName(Unfinished unfinished) {
+  switch (unfinished) {
+    case Unfinished::kStuck:
+      return "stuck";
+    case Unfinished::kStepLimit:
+      return "step_limit";
+    case Unfinished::kNo:
+      break;
+  }
+  return "";
+}
+
+namespace {
+
+// FNV-1a over the bytes of each value, little-endian whatever the machine.
+class Fnv {
+ public:
+  void add(std::uint64_t v) {
+    for (int k = 0; k < 8; ++k) {
+      h_ = (h_ ^ ((v >> (8 * k)) & 0xff)) * 0x100000001b3ULL;
+    }
+  }
+  void add(double v) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof bits);
+    add(bits);
+  }
+  void add(const std::string& s) {
+    add(static_cast<std::uint64_t>(s.size()));
+    for (const char c : s) h_ = (h_ ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
+  }
+  std::string hex() const {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h_));
+    return buf;
+  }
+
+ private:
+  std::uint64_t h_ = 0xcbf29ce484222325ULL;
+};
+
+}  // namespace
+
+std::string resultDigest(const Scenario& s) {
+  Fnv f;
+  f.add(static_cast<std::uint64_t>(s.map.width()));
+  f.add(static_cast<std::uint64_t>(s.map.height()));
+  for (int y = 0; y < s.map.height(); ++y) {
+    for (int x = 0; x < s.map.width(); ++x)
+      f.add(static_cast<std::uint64_t>(s.map.blocked({x, y})));
+  }
+  for (const Agent& a : s.agents) {
+    f.add(a.name);
+    for (const int v : {a.start.x, a.start.y, a.goal.x, a.goal.y})
+      f.add(static_cast<std::uint64_t>(static_cast<std::int64_t>(v)));
+    f.add(a.radius);
+    f.add(a.speed);
+  }
+  return f.hex();
+}
+
+std::string resultDigest(const Plan& plan) {
+  Fnv f;
+  for (const AgentPlan& a : plan.schedule) {
+    f.add(a.name);
+    f.add(static_cast<std::uint64_t>(a.trajectory.points.size()));
+    for (const Waypoint& w : a.trajectory.points) {
+      f.add(w.t);
+      f.add(w.p.x());
+      f.add(w.p.y());
+    }
+  }
+  return f.hex();
+}
+
+std::string resultMismatch(const SimResult& r, const Scenario& scenario, const Plan& plan) {
+  if (!r.scenarioDigest.empty() && r.scenarioDigest != resultDigest(scenario))
+    return "is a result of another scenario (its scenario_digest differs)";
+  if (!r.planDigest.empty() && r.planDigest != resultDigest(plan))
+    return "is a result of another plan (its plan_digest differs)";
+  // An older file: what it says of each agent must match.
+  for (std::size_t i = 0; i < r.agents.size() && i < plan.schedule.size(); ++i) {
+    const double planned = plan.schedule[i].trajectory.arrivalTime();
+    const double recorded = r.agents[i].plannedArrival;
+    if (!(std::abs(planned - recorded) <= 1e-9 * std::max(1.0, std::abs(planned))))
+      return "is a result of another plan: agent '" + plan.schedule[i].name +
+             "' arrives at t = " + yamlutil::formatNumber(recorded) + " in its plan, at " +
+             yamlutil::formatNumber(planned) + " in this";
+  }
+  for (std::size_t i = 0; i < r.executed.size() && i < scenario.agents.size(); ++i) {
+    const Trajectory& tr = r.executed[i];
+    if (!tr.points.empty() &&
+        (tr.points.front().p - centerOf(scenario.agents[i].start)).norm() > 1e-6)
+      return "is a result of another scenario: agent '" + scenario.agents[i].name +
+             "' starts elsewhere in its executed motion";
+  }
+  return "";
 }
 
 namespace {
@@ -103,6 +204,7 @@ void writeFigures(YAML::Emitter& out, const SimResult& r) {
   if (r.maxAccel > 0.0) putReal(out, "max_accel", r.maxAccel);
   if (r.maxSpeed > 0.0) putReal(out, "max_speed", r.maxSpeed);
   put(out, "all_reached", r.allReached);
+  if (r.unfinished != Unfinished::kNo) put(out, "unfinished", unfinishedName(r.unfinished));
   putReal(out, "planned_flowtime", r.plannedFlowtime);
   putReal(out, "executed_flowtime", r.executedFlowtime);
   putReal(out, "planned_makespan", r.plannedMakespan);
@@ -110,6 +212,11 @@ void writeFigures(YAML::Emitter& out, const SimResult& r) {
   putReal(out, "held_time", r.heldTime);
   put(out, "dependencies", r.dependencies);
   putReal(out, "graph_build_time", r.graphBuildTime);
+  // Quoted: 16 hex digits may read as a number elsewhere.
+  for (const auto& [key, digest] :
+       {std::pair{"scenario_digest", &r.scenarioDigest}, {"plan_digest", &r.planDigest}}) {
+    if (!digest->empty()) out << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << *digest;
+  }
 }
 
 // stalls, delays, slowdown: the faults the run applied, each only when given.
@@ -315,6 +422,18 @@ void readLaterFigures(const Reader& in, const YAML::Node& root, SimResult& r) {
   optionalReal("graph_build_time", r.graphBuildTime);
   if (root["dependencies"]) r.dependencies = in.integer<long long>(root, "dependencies");
   if (root["all_reached"]) r.allReached = in.integer<bool>(root, "all_reached");
+  if (root["scenario_digest"]) r.scenarioDigest = in.text(root, "scenario_digest");
+  if (root["plan_digest"]) r.planDigest = in.text(root, "plan_digest");
+  if (const YAML::Node u = root["unfinished"]) {
+    const std::string why = in.text(root, "unfinished");
+    if (why == unfinishedName(Unfinished::kStuck)) {
+      r.unfinished = Unfinished::kStuck;
+    } else if (why == unfinishedName(Unfinished::kStepLimit)) {
+      r.unfinished = Unfinished::kStepLimit;
+    } else {
+      throw InputError(in.where(u), "unfinished must be stuck or step_limit");
+    }
+  }
 }
 
 std::optional<Stalls> readStalls(const Reader& in, const YAML::Node& root) {

@@ -32,7 +32,11 @@ struct Settings {
   int scatterMargin = 10;       // steps a scatter path may exceed the shortest one
   double scatterTimeLimit = 0;  // seconds scatter may take at most; 0: no cap of its own
   double restartP = 0.001;      // chance of going back to the start on a known configuration
+  double memoryLimit = 0;       // bytes the tables and the search may hold
 };
+
+// The default cap, in MiB: above the 7.3 GB of 20,000 agents, below this 24 GiB machine's memory.
+constexpr double kDefaultMemoryLimit = 16384;
 
 enum class Switch { kOn, kOff };
 
@@ -53,6 +57,10 @@ std::vector<ParamSpec> lacamParameters() {
       realParam("restart_probability", 0.001, 0, 1,
                 "Chance of going back to the start configuration on reaching a known one (lacam3 "
                 "--random-insert-prob1)"),
+      realParam("memory_limit", kDefaultMemoryLimit, 0.0, kInfinity,
+                "MiB its distance rows, scatter hints and search nodes may hold; beyond, the run "
+                "stops (exit 6)",
+                true),
   };
 }
 
@@ -64,6 +72,7 @@ Settings settingsOf(const ParamValues& params) {
   s.scatterMargin = static_cast<int>(params.integer("scatter_margin"));
   s.scatterTimeLimit = params.real("scatter_time_limit");
   s.restartP = params.real("restart_probability");
+  s.memoryLimit = params.real("memory_limit") * (1 << 20);
   return s;
 }
 
@@ -134,6 +143,7 @@ class Search {
                       "agent '" + scenario_.agents[i].name + "' cannot reach its goal"};
         return out;
       }
+      if (dist_->bytes() > settings_.memoryLimit) return memoryLimit(out);
     }
     if (settings_.scatter) {
       const double before = deadline_.elapsed();
@@ -147,11 +157,13 @@ class Search {
     pibt_ =
         std::make_unique<lacam::Pibt>(graph_, *dist_, goals_, degree_, seed_, settings_.pibtRuns,
                                       settings_.swap, settings_.scatter ? &hints_ : nullptr);
+    for (const auto& hint : hints_) memory_ += hint.size() * kHashEntryBytes;
     HighNode* init = create(starts_, nullptr);
     std::vector<HighNode*> open{init};  // its back is the front of lacam3's deque
     Config next(n_);
     while (!open.empty()) {
       if (deadline_.passed()) return timeLimit(out);
+      if (memory_ + dist_->bytes() > settings_.memoryLimit) return memoryLimit(out);
       ++out.iterations;
       HighNode* h = open.back();
       if (h->config == goals_) return solved(out, h);
@@ -161,6 +173,7 @@ class Search {
       }
       const Constraint c = std::move(h->tree.front());
       h->tree.pop_front();
+      memory_ -= constraintBytes(c);
       grow(*h, c);
       if (!successor(*h, c, next)) continue;
       if (auto it = explored_.find(&next); it != explored_.end()) {
@@ -205,6 +218,9 @@ class Search {
     HighNode* raw = node.get();
     nodes_.push_back(std::move(node));
     explored_.emplace(&raw->config, raw);
+    memory_ += static_cast<double>(sizeof(HighNode)) + kHashEntryBytes +
+               static_cast<double>(n_) * (2 * sizeof(int) + sizeof(double)) +
+               constraintBytes(raw->tree.front());
     return raw;
   }
 
@@ -225,6 +241,7 @@ class Search {
       Constraint child = c;
       child.who.push_back(i);
       child.where.push_back(cells[k]);
+      memory_ += constraintBytes(child);
       h.tree.push_back(std::move(child));
       ++lowNodes_;
     }
@@ -256,14 +273,22 @@ class Search {
     return cost;
   }
 
-  static void link(HighNode* a, HighNode* b) {
+  void link(HighNode* a, HighNode* b) {
     if (std::find(a->neighbours.begin(), a->neighbours.end(), b) == a->neighbours.end()) {
       a->neighbours.push_back(b);
+      memory_ += sizeof(HighNode*);
     }
     if (std::find(b->neighbours.begin(), b->neighbours.end(), a) == b->neighbours.end()) {
       b->neighbours.push_back(a);
+      memory_ += sizeof(HighNode*);
     }
   }
+
+  // Estimated bytes held: a constraint with its two lists, an entry of a hash map.
+  static double constraintBytes(const Constraint& c) {
+    return static_cast<double>(sizeof(Constraint) + 2 * c.who.size() * sizeof(int));
+  }
+  static constexpr double kHashEntryBytes = 32.0;
 
   // A known configuration reached again from `from`: shorter routes to it and beyond are taken
   // (lacam3's Dijkstra over the explored graph; every edge is a conflict-free step both ways).
@@ -304,6 +329,15 @@ class Search {
     return finish(out);
   }
 
+  Outcome& memoryLimit(Outcome& out) {
+    std::ostringstream msg;
+    msg << "memory limit of " << settings_.memoryLimit / (1 << 20) << " MiB reached (about "
+        << static_cast<long long>((memory_ + dist_->bytes()) / (1 << 20)) << " MiB held after "
+        << out.iterations << " iterations)";
+    out.status = {StatusKind::kMemoryLimit, msg.str()};
+    return finish(out);
+  }
+
   Outcome& finish(Outcome& out) {
     out.highNodes = static_cast<long long>(nodes_.size());
     out.lowNodes = lowNodes_;
@@ -326,6 +360,7 @@ class Search {
   std::unordered_map<const Config*, HighNode*, ConfigHash, ConfigEqual> explored_;
   Config candidate_;
   long long lowNodes_ = 0;
+  double memory_ = 0.0;  // bytes held by the hints and the search, estimated (the rows apart)
 };
 
 class LacamPlanner : public Planner {

@@ -51,4 +51,9 @@ RenderSummary renderVideo(const Scenario& scenario, const Plan& plan,
 // True when `out` names a folder of PNG frames rather than a video file.
 bool isFrameFolder(const std::filesystem::path& out);
 
+// A frames folder holds this file from the start of a render to its last frame: a folder that
+// still has it is incomplete (an interrupted or failed render). The earlier render's frames are
+// removed when a render starts.
+inline constexpr const char* kIncompleteMarker = "INCOMPLETE";
+
 }  // namespace wfsim::render

@@ -37,6 +37,9 @@ SimResult simulate(const Scenario& scenario, const Plan& plan, const SimOptions&
 // One line: steps, contact counts, tracking error, real-time factor.
 std::string summaryLine(const SimResult& result);
 
+// Why an unfinished run ended and how many robots it left short of their goals, in one line.
+std::string unfinishedMessage(const SimResult& result, long long maxSteps);
+
 // The trajectories the robots of `result`'s run tracked: for an ordered run the executed motion it
 // recorded, for a timed one the plan with the run's faults applied. In detect mode these are the
 // executed positions; in physical mode they are within the run's max_tracking_error of them.
