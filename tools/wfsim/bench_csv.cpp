@@ -1,6 +1,7 @@
 #include "bench_csv.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <optional>
 
 #include "wfsim/errors.hpp"
@@ -241,6 +243,7 @@ ExistingOutput scanOutput(
   std::string line;
   std::uintmax_t offset = 0;
   int lineNo = 0;
+  std::map<std::string, int> lineOf;  // each run's row
   while (std::getline(in, line)) {
     ++lineNo;
     if (in.eof()) {  // no newline: the torn end of an interrupted write
@@ -264,7 +267,13 @@ ExistingOutput scanOutput(
             where + ":" + std::to_string(lineNo),
             "has " + std::to_string(f.size()) + " fields, expected " + std::to_string(fieldCount));
       }
-      out.done.insert(idOf(f, where + ":" + std::to_string(lineNo)));
+      const std::string id = idOf(f, where + ":" + std::to_string(lineNo));
+      if (const auto [it, fresh] = lineOf.emplace(id, lineNo); !fresh) {
+        throw InputError(where + ":" + std::to_string(lineNo),
+                         "repeats the run of line " + std::to_string(it->second) + " (" + id +
+                             "); keep one of the two rows");
+      }
+      out.done.insert(id);
     }
     offset = next;
   }
@@ -280,11 +289,25 @@ CsvAppender::CsvAppender(const OutputTarget& target) : path_(target.path) {
     return;
   }
   // A file is appended to (resume); a device or a FIFO is written straight through.
-  const int flags = target.kind == OutputKind::kFile ? O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC
-                                                     : O_WRONLY | O_CLOEXEC | O_NOCTTY;
+  const bool file = target.kind == OutputKind::kFile;
+  const int flags =
+      file ? O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC : O_WRONLY | O_CLOEXEC | O_NOCTTY;
   fd_ = ::open(path_.c_str(), flags, 0644);
   if (fd_ < 0)
     throw InputError(path_.string(), std::string("cannot open: ") + std::strerror(errno));
+  // A file is held until the appender closes: two processes appending the same runs would write
+  // every row twice.
+  if (file && ::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (error == EWOULDBLOCK) {
+      throw InputError(path_.string(),
+                       "is being written by another bench process (wait for it to end, or write "
+                       "to another file)");
+    }
+    throw InputError(path_.string(), std::string("cannot lock: ") + std::strerror(error));
+  }
 }
 
 CsvAppender::~CsvAppender() {

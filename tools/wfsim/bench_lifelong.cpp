@@ -5,6 +5,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <set>
 
 #include "bench_checks.hpp"
@@ -174,6 +175,9 @@ int runLifelongBench(const LifelongSweep& sweep, const std::map<std::string, Loa
   ExistingOutput existing;
   std::optional<OutputTarget> target;
   if (!options.output.empty()) target = outputTarget(options.output);
+  // Opened, and a file locked against a second bench process, before it is read.
+  std::optional<CsvAppender> output;
+  if (target && !options.list) output.emplace(*target);
   // A device, a FIFO or standard output holds no rows yet: written straight through.
   if (target && target->kind == OutputKind::kFile) {
     existing = scanOutput(target->path, lifelongHeaderLine(), lifelongColumns().size(),
@@ -207,8 +211,7 @@ int runLifelongBench(const LifelongSweep& sweep, const std::map<std::string, Loa
     fs::resize_file(target->path, existing.keepBytes);
     std::cerr << "bench: dropped the torn last line of " << options.output.string() << "\n";
   }
-  CsvAppender output(*target);
-  if (!existing.hasHeader) output.append(lifelongHeaderLine());
+  if (!existing.hasHeader) output->append(lifelongHeaderLine());
   const std::size_t skipped = all.size() - todo.size();
   if (skipped > 0) {
     std::cerr << "bench: " << skipped << " of " << all.size() << " runs already in "
@@ -218,7 +221,7 @@ int runLifelongBench(const LifelongSweep& sweep, const std::map<std::string, Loa
   for (std::size_t i = 0; i < todo.size(); ++i) {
     const LifelongKey& k = todo[i];
     const LifelongRow row = runLifelongOne(k, maps.at(k.map), options.simulate);
-    output.append(formatLifelongRow(row));
+    output->append(formatLifelongRow(row));
     complete += row.complete;
     invalid += row.verdict != "valid";
     contacts += row.robotContacts.value_or(0) + row.wallContacts.value_or(0) > 0;

@@ -215,8 +215,11 @@ int runBench(const BenchOptions& opt) {
   const std::vector<RecordedFlag> record = sweepRecord(opt);
   std::optional<OutputTarget> target;
   bench::ExistingOutput existing;
+  // Opened, and locked against a second bench process, before it is read.
+  std::optional<bench::CsvAppender> output;
   if (!opt.output.empty()) {
     target = outputTarget(opt.output);
+    if (!opt.list) output.emplace(*target);
     // A device, a FIFO or standard output holds no rows yet: written straight through.
     if (target->kind == OutputKind::kFile)
       existing = bench::scanOutput(target->path, withExecution);
@@ -255,8 +258,10 @@ int runBench(const BenchOptions& opt) {
   }
 
   if (newRecord) {
-    // The file's sweep grew (a new stall level, say): its record is this run's now.
+    // The file's sweep grew (a new stall level, say): its record is this run's now. The file is
+    // replaced whole, so the rows go to (and the lock is taken on) the new one.
     replaceRecord(target->path, recordLine(record), existing.keepBytes);
+    output.emplace(*target);
   } else if (existing.tornLastLine) {
     // Keep only whole lines, so that the rows appended next start on a line of their own.
     fs::resize_file(target->path, existing.keepBytes);
@@ -264,11 +269,10 @@ int runBench(const BenchOptions& opt) {
   if (existing.tornLastLine) {
     std::cerr << "bench: dropped the torn last line of " << opt.output << "\n";
   }
-  bench::CsvAppender output(*target);
   // No header: a new file (or one torn inside its header); it starts with the record unless that
   // was kept. A file of an older version, with rows and no record, gets none.
   if (!existing.hasHeader) {
-    output.append((existing.record ? "" : recordLine(record)) + bench::headerLine(withExecution));
+    output->append((existing.record ? "" : recordLine(record)) + bench::headerLine(withExecution));
   }
   const std::size_t skipped = rowsMine - rowsTodo;
   if (skipped > 0) {
@@ -278,7 +282,7 @@ int runBench(const BenchOptions& opt) {
 
   bench::Progress progress(std::cerr, todo.size(), stderrIsTerminal());
   const bench::SweepTotals totals =
-      bench::runSweep(todo, maps, settings, opt.jobs, output, progress);
+      bench::runSweep(todo, maps, settings, opt.jobs, *output, progress);
   progress.close();
   std::ostream& report = target->standardOutput ? std::cerr : std::cout;
   report << "bench: " << totals.runs << " runs (" << skipped << " skipped), " << totals.solved
