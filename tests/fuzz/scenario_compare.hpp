@@ -57,8 +57,7 @@ inline void scenarioRoundTrip(Scenario s) {
   for (std::size_t i = 0; i < s.tasks.size(); ++i) {
     const Task& a = s.tasks[i];
     const Task& b = back.tasks[i];
-    if (a.name != b.name || a.release != b.release || a.pickup != b.pickup ||
-        a.delivery != b.delivery) {
+    if (a.name != b.name || a.release != b.release || a.errands != b.errands) {
       roundTripBroken("task " + std::to_string(i) + " '" + a.name + "'", out.str());
     }
   }

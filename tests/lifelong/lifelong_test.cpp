@@ -41,11 +41,13 @@ void expectServed(const Scenario& s, const LifelongRun& run, const std::string& 
     const Task& t = s.tasks[i];
     ASSERT_GE(r.robot, 0) << what << " " << t.name;
     EXPECT_LE(t.release, r.assigned + 1e-12) << what << " " << t.name;
-    EXPECT_LE(r.assigned, r.pickedUp + 1e-12) << what << " " << t.name;
-    EXPECT_LT(r.pickedUp, r.delivered) << what << " " << t.name;
+    ASSERT_EQ(r.reached.size(), 2u) << what << " " << t.name;
+    EXPECT_LE(r.assigned, r.pickedUp() + 1e-12) << what << " " << t.name;
+    EXPECT_LT(r.pickedUp(), r.reached[1]) << what << " " << t.name;
     const Trajectory& tr = run.plan.schedule[r.robot].trajectory;
-    EXPECT_LT((tr.positionAt(r.pickedUp) - centerOf(t.pickup)).norm(), 1e-6) << what << t.name;
-    EXPECT_LT((tr.positionAt(r.delivered) - centerOf(t.delivery)).norm(), 1e-6) << what << t.name;
+    EXPECT_LT((tr.positionAt(r.pickedUp()) - centerOf(t.pickup())).norm(), 1e-6) << what << t.name;
+    EXPECT_LT((tr.positionAt(r.reached[1]) - centerOf(t.delivery())).norm(), 1e-6)
+        << what << t.name;
   }
   EXPECT_EQ(run.metrics.delivered, static_cast<long long>(s.tasks.size()));
   const ValidationReport v = validatePlan(s, run.plan);
@@ -84,9 +86,9 @@ TEST(Lifelong, TaskAtAnotherRobotsRestingPlaceWaitsUntilItMovesAway) {
   s.lifelong = true;
   s.agents = {{"a", {0, 0}, {0, 0}}, {"b", {0, 2}, {0, 2}}};
   s.parking = {{0, 0}, {0, 2}};
-  s.tasks = {{"task0", 0.0, {2, 0}, {6, 0}},
-             {"task1", 0.5, {4, 2}, {6, 0}},
-             {"task2", 0.6, {6, 0}, {2, 2}}};
+  s.tasks = {{"task0", 0.0, {{2, 0}, {6, 0}}},
+             {"task1", 0.5, {{4, 2}, {6, 0}}},
+             {"task2", 0.6, {{6, 0}, {2, 2}}}};
   checkTasks(s, "test");
   ASSERT_TRUE(checkWellFormed(s).wellFormed) << checkWellFormed(s).problem;
   for (const std::string& planner : kPlanners) {
@@ -98,11 +100,11 @@ TEST(Lifelong, TaskAtAnotherRobotsRestingPlaceWaitsUntilItMovesAway) {
     EXPECT_EQ(run.log[2].robot, 0) << planner;
     EXPECT_EQ(run.log[1].robot, 1) << planner;
     // Robot 1 was given task1 only once robot 0 had arrived at X and planned its way out.
-    EXPECT_GE(run.log[1].assigned, run.log[0].delivered - 1e-12) << planner;
+    EXPECT_GE(run.log[1].assigned, finishTime(s, run.log[0]) - 1e-12) << planner;
     EXPECT_GE(run.log[1].assigned, run.log[2].assigned) << planner;
     // And it reaches X after robot 0 has left it.
     const Trajectory& a = run.plan.schedule[0].trajectory;
-    EXPECT_GT((a.positionAt(run.log[1].delivered) - centerOf({6, 0})).norm(), 0.5) << planner;
+    EXPECT_GT((a.positionAt(finishTime(s, run.log[1])) - centerOf({6, 0})).norm(), 0.5) << planner;
   }
 }
 
@@ -140,7 +142,7 @@ TEST(Lifelong, RunIsDeterministicForASeed) {
     }
     for (std::size_t i = 0; i < a.log.size(); ++i) {
       EXPECT_EQ(a.log[i].robot, b.log[i].robot);
-      EXPECT_EQ(a.log[i].delivered, b.log[i].delivered);
+      EXPECT_EQ(a.log[i].reached, b.log[i].reached);
     }
   }
   // The generator too: the same seed, the same scenario text.
@@ -161,8 +163,7 @@ TEST(Lifelong, ScenarioWithTasksRoundTrips) {
   for (std::size_t i = 0; i < s.tasks.size(); ++i) {
     EXPECT_EQ(back.tasks[i].name, s.tasks[i].name);
     EXPECT_EQ(back.tasks[i].release, s.tasks[i].release);
-    EXPECT_EQ(back.tasks[i].pickup, s.tasks[i].pickup);
-    EXPECT_EQ(back.tasks[i].delivery, s.tasks[i].delivery);
+    EXPECT_EQ(back.tasks[i].errands, s.tasks[i].errands);
   }
   EXPECT_EQ(back.parking, s.parking);
   std::ostringstream again;
@@ -188,7 +189,7 @@ TEST(LifelongCli, GeneratedScenarioIsWellFormedAndItsRunValidates) {
   const Scenario s = loadScenario(dir / "s.yaml");
   const std::vector<TaskRecord> log = readTaskLog(dir / "run.yaml", s);
   ASSERT_EQ(log.size(), 30u);
-  for (const TaskRecord& r : log) EXPECT_GE(r.delivered, 0.0);
+  for (const TaskRecord& r : log) EXPECT_TRUE(finished(s, r));
   // render reads the task log from the run file (the pixels are the render suite's).
   auto still = runWfsim("render " + (dir / "s.yaml").string() + " " + (dir / "run.yaml").string() +
                         " --at 20 --size 320x200 -o " + (dir / "still.png").string());

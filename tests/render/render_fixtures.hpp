@@ -58,8 +58,8 @@ inline Scenario lifelongScenario() {
   s.agents[0].goal = s.agents[0].start;
   s.lifelong = true;
   s.parking = {{1, 4}};
-  s.tasks.push_back({"task0", 0.5, {3, 4}, {8, 4}});
-  s.tasks.push_back({"task1", 4.0, {6, 1}, {8, 1}});
+  s.tasks.push_back({"task0", 0.5, {{3, 4}, {8, 4}}});
+  s.tasks.push_back({"task1", 4.0, {{6, 1}, {8, 1}}});
   return s;
 }
 
@@ -72,7 +72,9 @@ inline Plan lifelongPlan() {
 
 inline std::vector<TaskRecord> lifelongLog(double delivered = 7.0) {
   std::vector<TaskRecord> log(2);
-  log[0] = {0, 0.5, 2.0, delivered, 0.0};
+  log[0] = {0, 0.5, 0.5, {2.0, delivered}, 0.0, 0};
+  log[1].task = 1;
+  log[1].released = 4.0;
   return log;
 }
 

@@ -244,9 +244,14 @@ int runLifelongBench(BenchOptions opt, const CLI::App& sub) {
   sweep.parking = opt.parking;
   sweep.seeds = bench::parseNumberList(opt.seeds, "--seeds");
   const std::vector<std::string> known = lifelongPlannerNames();
-  std::string names;
-  for (const std::string& k : known) names += (names.empty() ? "" : ",") + k;
-  sweep.algorithms = bench::parseNameList(sub.count("--algos") ? opt.algos : names, "--algos");
+  std::string names, tokenPassing;
+  for (const std::string& k : known) {
+    names += (names.empty() ? "" : ",") + k;
+    if (k != "pibt") tokenPassing += (tokenPassing.empty() ? "" : ",") + k;
+  }
+  // By default Token Passing's four planners, as before PIBT came.
+  sweep.algorithms =
+      bench::parseNameList(sub.count("--algos") ? opt.algos : tokenPassing, "--algos");
   for (const std::string& a : sweep.algorithms) {
     if (std::find(known.begin(), known.end(), a) == known.end()) {
       throw InputError("--algos", "unknown lifelong planner '" + a + "' (one of " + names + ")");

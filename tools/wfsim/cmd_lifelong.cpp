@@ -1,5 +1,6 @@
-// wfsim lifelong: Token Passing over a lifelong scenario's task stream; writes the run as an
-// ordinary plan (validate, simulate and render read it) followed by the task log.
+// wfsim lifelong: Token Passing or lifelong PIBT over a lifelong scenario's task stream (a wfsim
+// scenario or a LoRR problem); writes the run as an ordinary plan (validate, simulate and render
+// read it) followed by the task log, and for PIBT the LoRR output JSON that PlanViz reads.
 
 #include <fstream>
 #include <iostream>
@@ -32,43 +33,73 @@ void addLifelongCommand(CLI::App& app, Registry& registry) {
     InputOptions input;
     LifelongOptions run;
     std::string output;
+    std::string lorrOutput;
     int progress = 0;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
-      "lifelong", "Token Passing over a lifelong scenario's pickup-and-delivery tasks");
+      "lifelong",
+      "Token Passing (well-formed problems) or lifelong PIBT (any) over a lifelong scenario or "
+      "LoRR problem");
   addInputOptions(sub, opt->input, false);
-  sub->add_option("--planner", opt->run.planner, "Single-robot planner")
+  sub->add_option("--algo,--planner", opt->run.planner,
+                  "Lifelong planner: Token Passing with c-repair, aa-repair, c-sipp or aa-sipp, "
+                  "or pibt")
       ->check(CLI::IsMember(lifelongPlannerNames()))
       ->capture_default_str();
-  sub->add_option("--horizon", opt->run.horizon, "Assign no task after this time (default: none)")
+  sub->add_option("--steps", opt->run.steps,
+                  "Stop at time N (N time steps); the count is the tasks finished by then "
+                  "(default: run until every task is finished)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--scheduler", opt->run.scheduler,
+                  "pibt: which free robot takes which task (greedy: the nearest first errand)")
+      ->check(CLI::IsMember(lifelongSchedulerNames()))
+      ->capture_default_str();
+  sub->add_option("--seed", opt->run.seed, "pibt: seed of the tie-breaking")->capture_default_str();
+  sub->add_option("--time-limit", opt->run.timeLimit,
+                  "CPU seconds of planning for the whole run; the run stops there (exit 4)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--horizon", opt->run.horizon,
+                  "Token Passing: assign no task after this time (default: none)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--delta", opt->run.delta, "Repair wait increment")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   sub->add_option("-o,--output", opt->output, "Run YAML to write: the plan, then the task log");
+  sub->add_option("--lorr-output", opt->lorrOutput,
+                  "pibt: the LoRR output JSON to write (action model MAPF), which PlanViz reads");
   sub->add_option("--progress", opt->progress,
-                  "Every N tasks, print the mean planning time of the last N and the resident "
-                  "memory to standard error")
+                  "Every N tasks (pibt: steps), print the mean planning time of the last N and the "
+                  "resident memory to standard error")
       ->check(CLI::NonNegativeNumber);
   registry.add(sub, [opt] {
     const Scenario s = loadInputScenario(opt->input);
     if (!s.lifelong) throw InputError(opt->input.scenario, "has no 'tasks' (not lifelong)");
-    const WellFormedReport wfi = checkWellFormed(s);
-    if (!wfi.wellFormed) {
-      std::cerr << "wfsim: " << opt->input.scenario << ": not well-formed MAPD: " << wfi.problem
-                << "\n";
-      return static_cast<int>(kExitPlanningFailed);
+    const bool pibt = opt->run.planner == "pibt";
+    if (s.lorr && opt->run.steps == 0) {
+      throw InputError("--steps", "a LoRR problem reveals tasks without end: give --steps N");
+    }
+    if (!opt->lorrOutput.empty() && !pibt) {
+      throw InputError("--lorr-output", "needs --algo pibt (its robots move one cell a step)");
+    }
+    if (!pibt) {
+      const WellFormedReport wfi = checkWellFormed(s);
+      if (!wfi.wellFormed) {
+        std::cerr << "wfsim: " << opt->input.scenario << ": not well-formed MAPD: " << wfi.problem
+                  << " (Token Passing needs well-formed problems; --algo pibt takes any)\n";
+        return static_cast<int>(kExitPlanningFailed);
+      }
     }
     LifelongOptions run = opt->run;
     int planned = 0;
     double window = 0.0;
     if (opt->progress > 0) {
-      run.onTask = [&, every = opt->progress](int, double seconds) {
+      run.onTask = [&, every = opt->progress](int task, double seconds) {
         window += seconds;
         if (++planned % every == 0) {
-          std::cerr << "tasks " << planned << ": " << 1e3 * window / every
-                    << " ms per task, resident " << residentKib() / 1024.0 << " MiB\n";
+          std::cerr << (task < 0 ? "steps " : "tasks ") << planned << ": " << 1e3 * window / every
+                    << (task < 0 ? " ms per step" : " ms per task") << ", resident "
+                    << residentKib() / 1024.0 << " MiB\n";
           window = 0.0;
         }
       };
@@ -80,13 +111,35 @@ void addLifelongCommand(CLI::App& app, Registry& registry) {
       writeLifelongRun(text, s, r);
       writeFileAtomically(opt->output, text.str());
     }
+    if (!opt->lorrOutput.empty()) {
+      std::ostringstream text;
+      writeLorrOutput(text, s, r);
+      writeFileAtomically(opt->lorrOutput, text.str());
+    }
     const LifelongMetrics& m = r.metrics;
-    std::cout << "lifelong " << opt->run.planner << ": " << s.agents.size() << " robots, "
-              << m.delivered << "/" << m.tasks << " tasks delivered, throughput " << m.throughput
-              << " per 100 time units, service time mean " << m.serviceMean << " p95 "
-              << m.serviceP95 << ", makespan " << m.makespan << ", planning per task mean "
-              << 1e3 * m.planMean << " ms p99 " << 1e3 * m.planP99 << " ms, total " << m.planTotal
-              << " s, parking moves " << m.parkingMoves << "\n";
+    std::cout << "lifelong " << opt->run.planner << ": " << s.agents.size() << " robots, ";
+    if (m.steps > 0) {
+      std::cout << m.steps << " steps, tasks_finished " << m.delivered << " of " << m.tasks
+                << (s.lorr ? " revealed" : "");
+    } else {
+      std::cout << m.delivered << "/" << m.tasks << " tasks delivered";
+    }
+    std::cout << ", throughput " << m.throughput << " per 100 time units, service time mean "
+              << m.serviceMean << " p95 " << m.serviceP95 << ", makespan " << m.makespan;
+    if (pibt) {
+      std::cout << ", planning per step mean " << 1e3 * m.stepMean << " ms max " << 1e3 * m.stepMax
+                << " ms";
+    } else {
+      std::cout << ", planning per task mean " << 1e3 * m.planMean << " ms p99 " << 1e3 * m.planP99
+                << " ms";
+    }
+    std::cout << ", total " << m.planTotal << " s, ";
+    if (!pibt) std::cout << "parking moves " << m.parkingMoves << ", ";
+    std::cout << "radius " << r.radius << "\n";
+    if (r.timedOut) {
+      std::cerr << "wfsim: " << r.message << "\n";
+      return static_cast<int>(kExitTimeLimit);
+    }
     if (!r.complete) {
       std::cerr << "wfsim: " << r.message << "\n";
       return static_cast<int>(kExitPlanningFailed);

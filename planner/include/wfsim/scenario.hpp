@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,13 +18,42 @@ struct Agent {
   double speed = kDefaultSpeed;
 };
 
-// A pickup-and-delivery task of a lifelong (MAPD) scenario: released at `release`, carried from
-// the pickup cell to the delivery cell by one robot.
+// A task of a lifelong scenario: released at `release`, its errands visited in order by one
+// robot. A pickup-and-delivery task has two (pickup, then delivery); a LoRR task one or more.
 struct Task {
   std::string name;
   double release = 0.0;
-  Cell pickup;
-  Cell delivery;
+  std::vector<Cell> errands;
+
+  Cell pickup() const { return errands.front(); }
+  Cell delivery() const { return errands.back(); }
+};
+
+// The delay model of a LoRR 2026 problem (`delayConfig`), kept for the closed-loop execution.
+struct LorrDelays {
+  long long seed = 0;
+  int minDelay = 0;
+  int maxDelay = 0;
+  std::string eventModel;  // bernoulli | poisson
+  double pDelay = 0.0;
+  std::string durationModel;  // uniform | gaussian
+  double gaussMeanRatio = 0.0;
+  double gaussStdRatio = 0.0;
+};
+
+// What a League of Robot Runners problem says beyond robots and tasks.
+struct LorrSettings {
+  std::string version;  // as written ("2024 LoRR"); empty in 2023 problems
+  int edition = 2024;   // 2023, 2024 or 2026
+  // 2024+: numTasksReveal x teamSize tasks are revealed at once, a new one as one finishes (in
+  // file order, the file read again from its start when it runs out). 2023: per robot.
+  double numTasksReveal = 1.0;
+  std::string taskAssignmentStrategy;   // 2023: greedy | roundrobin | roundrobin-fixed
+  int agentCounter = 0;                 // 2026: ticks per action (0: absent)
+  double agentSize = 0.0;               // 2026: square footprint side (0: absent)
+  std::optional<LorrDelays> delays;     // 2026 delayConfig
+  std::string agentFile, taskFile;      // as the problem names them
+  int revealCount(int teamSize) const;  // tasks kept revealed
 };
 
 struct Scenario {
@@ -37,9 +67,12 @@ struct Scenario {
   bool lifelong = false;
   std::vector<Task> tasks;
   std::vector<Cell> parking;
+  // A LoRR problem: tasks are revealed as its settings say, not by their release times.
+  std::optional<LorrSettings> lorr;
 };
 
-// Loads a scenario YAML (.yaml/.yml) or a MovingAI .scen (then agentLimit rows are taken; 0 = all).
+// Loads a scenario YAML (.yaml/.yml), a LoRR problem (.json, loadLorrProblem) or a MovingAI .scen
+// (then agentLimit rows are taken; 0 = all).
 // Throws InputError naming the file, line or field. The result has passed checkScenario.
 // mapOverride, when set, replaces a .scen's map column (taken relative to the .scen otherwise).
 Scenario loadScenario(const std::filesystem::path& path, int agentLimit = 0,

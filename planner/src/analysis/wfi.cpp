@@ -58,12 +58,22 @@ WellFormedReport checkWellFormedMapd(const Scenario& s) {
     owner.emplace(map.index(c), "parking endpoint " + toString(c));
   }
   for (const Task& t : s.tasks) {
-    for (const auto& [cell, what] :
-         {std::pair{t.pickup, "pickup"}, std::pair{t.delivery, "delivery"}}) {
-      if (endpoint[map.index(cell)]) continue;
+    for (std::size_t k = 0; k < t.errands.size(); ++k) {
+      const Cell cell = t.errands[k];
+      const std::string what =
+          t.errands.size() == 2 ? (k == 0 ? "pickup" : "delivery") : "errand " + std::to_string(k);
+      const std::string who = what + " " + toString(cell) + " of task '" + t.name + "'";
+      if (endpoint[map.index(cell)]) {
+        // Scenario files cannot say so (checkTasks), LoRR problems can: robots start anywhere.
+        const auto it = owner.find(map.index(cell));
+        if (it->second.rfind("parking", 0) == 0) {
+          return {false, "the " + who + " is also the " + it->second +
+                             " (task and parking endpoints must differ)"};
+        }
+        continue;
+      }
       endpoint[map.index(cell)] = 1;
-      owner.emplace(map.index(cell),
-                    std::string(what) + " " + toString(cell) + " of task '" + t.name + "'");
+      owner.emplace(map.index(cell), who);
     }
   }
   return checkEndpointGraph(map, endpoint, owner);
@@ -415,8 +425,7 @@ Scenario generateLifelong(const GridMap& map, const std::string& mapFile, int ag
     const std::size_t p = rng.below(taskCells.size());
     std::size_t d = rng.below(taskCells.size() - 1);
     if (d >= p) ++d;
-    task.pickup = map.cellAt(taskCells[p]);
-    task.delivery = map.cellAt(taskCells[d]);
+    task.errands = {map.cellAt(taskCells[p]), map.cellAt(taskCells[d])};
     s.tasks.push_back(task);
   }
   return s;

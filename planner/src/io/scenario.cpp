@@ -12,6 +12,7 @@
 #include "io/schedule_lines.hpp"
 #include "io/yaml_util.hpp"
 #include "wfsim/errors.hpp"
+#include "wfsim/lorr.hpp"
 
 namespace wfsim {
 
@@ -60,6 +61,13 @@ std::string formatValue(double v) {
   return formatNumber(v);
 }
 
+// How messages name errand k of a task: pickup and delivery for the two of a pickup-and-delivery
+// task, "errand k" otherwise.
+std::string errandName(const Task& t, std::size_t k) {
+  if (t.errands.size() == 2) return k == 0 ? "pickup" : "delivery";
+  return "errand " + std::to_string(k);
+}
+
 // The `tasks` and `parking` sections of a lifelong scenario.
 void parseTasks(const std::string& file, const YAML::Node& root, Scenario& s) {
   const YAML::Node tasks = root["tasks"];
@@ -73,11 +81,25 @@ void parseTasks(const std::string& file, const YAML::Node& root, Scenario& s) {
     if (task.release < 0.0) {
       throw InputError(where(file, t["release"]), "'" + who + " release' must not be negative");
     }
-    task.pickup = parseCell(file, require(file, t, "pickup", who), who + " pickup");
-    task.delivery = parseCell(file, require(file, t, "delivery", who), who + " delivery");
+    // Either a pickup and a delivery or a list of errands (a task of several stops).
+    if (const YAML::Node errands = t["errands"]) {
+      if (t["pickup"] || t["delivery"]) {
+        throw InputError(where(file, errands), who + " has 'errands' and a pickup or delivery");
+      }
+      if (!errands.IsSequence() || errands.size() == 0) {
+        throw InputError(where(file, errands), "'" + who + " errands' must be a non-empty list");
+      }
+      for (const YAML::Node& e : errands) {
+        task.errands.push_back(parseCell(file, e, who + " errand"));
+      }
+    } else {
+      task.errands = {parseCell(file, require(file, t, "pickup", who), who + " pickup"),
+                      parseCell(file, require(file, t, "delivery", who), who + " delivery")};
+    }
     for (const auto& kv : t) {
       const std::string key = keyText(file, kv.first);
-      if (key != "name" && key != "release" && key != "pickup" && key != "delivery") {
+      if (key != "name" && key != "release" && key != "pickup" && key != "delivery" &&
+          key != "errands") {
         throw InputError(where(file, kv.first), "unknown task key '" + key + "'");
       }
     }
@@ -294,7 +316,7 @@ Scenario loadScenario(const std::filesystem::path& path, int agentLimit,
   if (!mapOverride.empty()) {
     throw InputError("--map", "applies to a .scen; a scenario YAML names its map itself");
   }
-  Scenario s = loadScenarioYaml(path);
+  Scenario s = ext == ".json" ? loadLorrProblem(path) : loadScenarioYaml(path);
   if (agentLimit > 0) {
     if (static_cast<int>(s.agents.size()) < agentLimit) {
       throw InputError(path.string(), "asked for " + std::to_string(agentLimit) +
@@ -302,6 +324,7 @@ Scenario loadScenario(const std::filesystem::path& path, int agentLimit,
                                           std::to_string(s.agents.size()));
     }
     s.agents.resize(agentLimit);
+    if (s.lorr) s.parking.resize(agentLimit);  // a LoRR problem's parking is its starts
   }
   return s;
 }
@@ -401,8 +424,10 @@ void checkTasks(const Scenario& s, const std::string& where) {
     const std::string who = "task '" + t.name + "'";
     if (!std::isfinite(t.release) || t.release < 0.0)
       throw InputError(where, who + " has release " + formatValue(t.release) + ", not a time >= 0");
-    for (const auto& [cell, what] :
-         {std::pair{t.pickup, "pickup"}, std::pair{t.delivery, "delivery"}}) {
+    if (t.errands.empty()) throw InputError(where, who + " has no errands");
+    for (std::size_t k = 0; k < t.errands.size(); ++k) {
+      const Cell cell = t.errands[k];
+      const std::string what = errandName(t, k);
       if (!s.map.inBounds(cell))
         throw InputError(where, who + " " + what + " " + toString(cell) + " is out of bounds");
       if (s.map.blocked(cell))
@@ -412,10 +437,14 @@ void checkTasks(const Scenario& s, const std::string& where) {
                          who + " " + what + " " + toString(cell) +
                              " is a parking endpoint (task and parking endpoints must differ)");
       }
+      if (k > 0 && cell == t.errands[k - 1]) {
+        throw InputError(
+            where, t.errands.size() == 2
+                       ? who + " has its pickup and delivery at the same cell " + toString(cell)
+                       : who + " has errands " + std::to_string(k - 1) + " and " +
+                             std::to_string(k) + " at the same cell " + toString(cell));
+      }
     }
-    if (t.pickup == t.delivery)
-      throw InputError(where,
-                       who + " has its pickup and delivery at the same cell " + toString(t.pickup));
   }
 }
 
@@ -456,9 +485,17 @@ void writeScenarioYaml(std::ostream& out, const Scenario& s) {
   }
   out << (s.tasks.empty() ? "tasks: []\n" : "tasks:\n");
   for (const Task& t : s.tasks) {
-    out << "  - {name: " << quoted(t.name) << ", release: " << formatNumber(t.release)
-        << ", pickup: [" << t.pickup.x << ", " << t.pickup.y << "], delivery: [" << t.delivery.x
-        << ", " << t.delivery.y << "]}\n";
+    out << "  - {name: " << quoted(t.name) << ", release: " << formatNumber(t.release);
+    if (t.errands.size() == 2) {
+      out << ", pickup: [" << t.pickup().x << ", " << t.pickup().y << "], delivery: ["
+          << t.delivery().x << ", " << t.delivery().y << "]}\n";
+      continue;
+    }
+    out << ", errands: [";
+    for (std::size_t k = 0; k < t.errands.size(); ++k) {
+      out << (k ? ", " : "") << "[" << t.errands[k].x << ", " << t.errands[k].y << "]";
+    }
+    out << "]}\n";
   }
 }
 

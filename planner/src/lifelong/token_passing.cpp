@@ -10,12 +10,14 @@
 #include <ctime>
 #include <map>
 #include <numeric>
+#include <queue>
 
+#include "engines.hpp"
 #include "single_robot.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/lifelong.hpp"
 
-namespace wfsim {
+namespace wfsim::lifelong {
 
 namespace {
 
@@ -60,22 +62,6 @@ struct Robot {
   double freeAt = 0.0;
 };
 
-// CPU seconds of this thread: a task's planning time, unaffected by other processes taking the
-// machine's cores (wall time is the run's total).
-double threadSeconds() {
-  timespec ts{};
-  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t k =
-      std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(q * v.size())) - (q > 0 ? 1 : 0));
-  return v[k];
-}
-
 class TokenPassing {
  public:
   TokenPassing(const Scenario& s, const LifelongOptions& o)
@@ -89,12 +75,14 @@ class TokenPassing {
         taskEndpoint_(s.map.cellCount(), 0) {
     for (const Cell& c : s.parking) endpoints_[s.map.index(c)] = 1;
     for (const Task& t : s.tasks) {
-      for (const Cell& c : {t.pickup, t.delivery}) {
+      for (const Cell& c : t.errands) {
         endpoints_[s.map.index(c)] = 1;
         taskEndpoint_[s.map.index(c)] = 1;
       }
     }
     for (const Agent& a : s.agents) occupantRadius_ = std::max(occupantRadius_, a.radius);
+    step_ = s.agents.empty() ? 1.0 : 1.0 / s.agents.front().speed;
+    horizon_ = o.steps > 0 ? std::min(o.horizon, static_cast<double>(o.steps) * step_) : o.horizon;
     robots_.resize(s.agents.size());
     for (std::size_t i = 0; i < s.agents.size(); ++i) {
       Robot& r = robots_[i];
@@ -103,24 +91,37 @@ class TokenPassing {
       index_.add(static_cast<int>(i), r.full, s.agents[i].radius);
       ++endCount_[s.map.index(r.at)];
     }
-    releaseOrder_.resize(s.tasks.size());
-    std::iota(releaseOrder_.begin(), releaseOrder_.end(), 0);
-    std::stable_sort(releaseOrder_.begin(), releaseOrder_.end(),
-                     [&](int a, int b) { return s.tasks[a].release < s.tasks[b].release; });
+    // Released by their times, in scenario order among equal ones; a LoRR problem's first
+    // tasks revealed at 0, the others as tasks finish.
+    if (s.lorr) {
+      for (int k = 0; k < s.lorr->revealCount(static_cast<int>(s.agents.size())); ++k) reveal(0.0);
+    } else {
+      for (std::size_t k = 0; k < s.tasks.size(); ++k) {
+        log_.push_back({});
+        log_.back().task = static_cast<int>(k);
+        log_.back().released = s.tasks[k].release;
+        releases_.push({s.tasks[k].release, static_cast<int>(k)});
+      }
+    }
   }
 
   LifelongRun run() {
     const double begin = threadSeconds();
     LifelongRun out;
-    log_.assign(s_.tasks.size(), {});
-    std::size_t released = 0;
     double now = 0.0;
     std::string failure;
     while (failure.empty()) {
-      while (released < releaseOrder_.size() && s_.tasks[releaseOrder_[released]].release <= now) {
-        pending_.push_back(releaseOrder_[released++]);
+      while (!releases_.empty() && releases_.top().first <= now) {
+        pending_.push_back(releases_.top().second);
+        releases_.pop();
       }
-      if (now > o_.horizon) break;
+      if (now > horizon_) break;
+      if (std::isfinite(o_.timeLimit) && threadSeconds() - begin > o_.timeLimit) {
+        out.timedOut = true;
+        failure = "the time limit of " + std::to_string(o_.timeLimit) +
+                  " s ran out at t = " + std::to_string(now);
+        break;
+      }
       // Until no free robot takes a task or moves: one robot leaving an endpoint may free a
       // task for another at the same instant.
       for (bool changed = true; changed && failure.empty();) {
@@ -129,16 +130,15 @@ class TokenPassing {
           if (robots_[r].freeAt <= now && step(static_cast<int>(r), now, failure)) changed = true;
         }
       }
-      if (released == releaseOrder_.size() && pending_.empty()) break;
-      double next =
-          released < releaseOrder_.size() ? s_.tasks[releaseOrder_[released]].release : kInfinity;
+      if (releases_.empty() && pending_.empty()) break;
+      double next = releases_.empty() ? kInfinity : releases_.top().first;
       for (const Robot& r : robots_) {
         if (r.freeAt > now) next = std::min(next, r.freeAt);
       }
       if (!std::isfinite(next)) {
         failure = std::to_string(pending_.size()) +
                   " tasks can never be assigned (their endpoints stay occupied), the first '" +
-                  s_.tasks[pending_.front()].name + "'";
+                  s_.tasks[log_[pending_.front()].task].name + "'";
         break;
       }
       now = next;
@@ -146,16 +146,28 @@ class TokenPassing {
     const double total = threadSeconds() - begin;
 
     Plan& plan = out.plan;
+    const double end = o_.steps > 0 ? static_cast<double>(o_.steps) * step_ : kInfinity;
     for (std::size_t i = 0; i < robots_.size(); ++i) {
       Trajectory tr = robots_[i].full;
       tr.simplify();
+      if (tr.endTime() > end) tr = cutAt(tr, end);
       plan.schedule.push_back({s_.agents[i].name, std::move(tr), {}});
+    }
+    // Within a horizon of steps, what happened by its end.
+    if (o_.steps > 0) {
+      for (TaskRecord& r : log_) {
+        if (r.assigned > end) r = TaskRecord{-1, r.released, -1.0, {}, 0.0, r.task};
+        while (!r.reached.empty() && r.reached.back() > end) r.reached.pop_back();
+      }
     }
     out.log = log_;
     out.metrics = lifelongMetrics(s_, log_);
     out.metrics.planTotal = total;
     out.metrics.parkingMoves = parkingMoves_;
-    out.complete = failure.empty() && out.metrics.delivered == out.metrics.tasks;
+    out.metrics.steps = o_.steps;
+    out.metrics.stepMean = o_.steps > 0 ? total / static_cast<double>(o_.steps) : 0.0;
+    out.radius = occupantRadius_;
+    out.complete = failure.empty() && (o_.steps > 0 || out.metrics.delivered == out.metrics.tasks);
     out.message = failure;
     if (failure.empty() && !out.complete) {
       out.message = std::to_string(out.metrics.tasks - out.metrics.delivered) +
@@ -177,6 +189,11 @@ class TokenPassing {
     plan.stats.set("plan_time_per_task_p99", m.planP99);
     plan.stats.set("plan_time_total", m.planTotal);
     plan.stats.set("parking_moves", m.parkingMoves);
+    if (o_.steps > 0) plan.stats.set("steps", m.steps);
+    plan.stats.set("tasks_finished", m.delivered);
+    plan.stats.set("planning_time_per_step_mean", m.stepMean);
+    plan.stats.set("planning_time_per_step_max", m.stepMax);
+    plan.stats.set("radius", out.radius);
     if (!out.message.empty()) plan.stats.set("message", out.message);
     return out;
   }
@@ -190,9 +207,9 @@ class TokenPassing {
     std::size_t bestAt = 0;
     int bestDistance = 0;
     for (std::size_t k = 0; k < pending_.size(); ++k) {
-      const Task& t = s_.tasks[pending_[k]];
-      if (othersEnd(t.pickup) || othersEnd(t.delivery)) continue;
-      const int d = distances_.between(t.pickup, at);
+      const Task& t = s_.tasks[log_[pending_[k]].task];
+      if (std::any_of(t.errands.begin(), t.errands.end(), othersEnd)) continue;
+      const int d = distances_.between(t.pickup(), at);
       if (d < 0) continue;
       if (best < 0 || d < bestDistance) best = pending_[k], bestAt = k, bestDistance = d;
     }
@@ -200,25 +217,28 @@ class TokenPassing {
       // Timed from here: reading the clock is a system call, too dear for every free robot at
       // every event (the scan above is a few comparisons per waiting task).
       const double begin = threadSeconds();
-      const Task& t = s_.tasks[best];
-      std::vector<Cell> goals;
-      if (t.pickup != at) goals.push_back(t.pickup);
-      goals.push_back(t.delivery);
-      lifelong::Leg leg;
+      const Task& t = s_.tasks[log_[best].task];
+      // A first errand where the robot stands is reached now.
+      const bool atFirst = t.errands.size() > 1 && t.errands.front() == at;
+      const std::vector<Cell> goals(t.errands.begin() + (atFirst ? 1 : 0), t.errands.end());
+      Leg leg;
       if (!move(r, now, goals, leg, failure)) return false;
       pending_.erase(pending_.begin() + static_cast<std::ptrdiff_t>(bestAt));
       TaskRecord& rec = log_[best];
       rec.robot = r;
       rec.assigned = now;
-      rec.pickedUp = goals.size() == 2 ? leg.reached[0] : now;
-      rec.delivered = leg.reached.back();
+      rec.reached.clear();
+      if (atFirst) rec.reached.push_back(now);
+      rec.reached.insert(rec.reached.end(), leg.reached.begin(), leg.reached.end());
       rec.planSeconds = threadSeconds() - begin;
+      if (s_.lorr) reveal(rec.reached.back());
       if (o_.onTask) o_.onTask(best, rec.planSeconds);
       return true;
     }
     if (!taskEndpoint_[s_.map.index(at)]) return false;
     const bool needed = std::any_of(pending_.begin(), pending_.end(), [&](int k) {
-      return s_.tasks[k].pickup == at || s_.tasks[k].delivery == at;
+      const std::vector<Cell>& e = s_.tasks[log_[k].task].errands;
+      return std::find(e.begin(), e.end(), at) != e.end();
     });
     if (!needed) return false;
     // The nearest parking endpoint no trajectory ends at.
@@ -231,15 +251,14 @@ class TokenPassing {
       if (bestPark < 0 || d < parkDistance) bestPark = static_cast<int>(k), parkDistance = d;
     }
     if (bestPark < 0) return false;
-    lifelong::Leg leg;
+    Leg leg;
     if (!move(r, now, {s_.parking[bestPark]}, leg, failure)) return false;
     ++parkingMoves_;
     return true;
   }
 
   // Replaces robot r's trajectory from `now` on by one through `goals`.
-  bool move(int r, double now, const std::vector<Cell>& goals, lifelong::Leg& leg,
-            std::string& failure) {
+  bool move(int r, double now, const std::vector<Cell>& goals, Leg& leg, std::string& failure) {
     Robot& robot = robots_[r];
     const Agent& agent = s_.agents[r];
     double horizon = now;
@@ -266,6 +285,15 @@ class TokenPassing {
     return true;
   }
 
+  // The next LoRR task, revealed at time t: the tasks file's lines in order, again and again.
+  void reveal(double t) {
+    const int id = static_cast<int>(log_.size());
+    log_.push_back({});
+    log_.back().task = id % static_cast<int>(s_.tasks.size());
+    log_.back().released = t;
+    releases_.push({t, id});
+  }
+
   static Trajectory restingAt(Cell c, double t) {
     Trajectory tr;
     tr.points.push_back({t, centerOf(c)});
@@ -282,7 +310,11 @@ class TokenPassing {
   std::vector<std::uint8_t> taskEndpoint_;  // by cell
   double occupantRadius_ = 0.0;
   std::vector<Robot> robots_;
-  std::vector<int> releaseOrder_;
+  double step_ = 1.0;
+  double horizon_ = kInfinity;
+  // Releases to come, earliest first (then by task id).
+  std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>>
+      releases_;
   std::vector<int> pending_;  // released, unassigned tasks in release order
   std::vector<TaskRecord> log_;
   long long parkingMoves_ = 0;
@@ -290,37 +322,9 @@ class TokenPassing {
 
 }  // namespace
 
-std::vector<std::string> lifelongPlannerNames() {
-  return {"c-repair", "aa-repair", "c-sipp", "aa-sipp"};
-}
-
-LifelongRun runLifelong(const Scenario& scenario, const LifelongOptions& options) {
-  if (!scenario.lifelong) {
-    throw InputError("the scenario", "has no 'tasks' (not a lifelong scenario)");
-  }
+LifelongRun runTokenPassing(const Scenario& scenario, const LifelongOptions& options) {
   TokenPassing tp(scenario, options);
   return tp.run();
 }
 
-LifelongMetrics lifelongMetrics(const Scenario& s, const std::vector<TaskRecord>& log) {
-  LifelongMetrics m;
-  m.tasks = static_cast<long long>(s.tasks.size());
-  std::vector<double> service, plan;
-  for (std::size_t i = 0; i < log.size() && i < s.tasks.size(); ++i) {
-    if (log[i].delivered < 0.0) continue;
-    ++m.delivered;
-    service.push_back(log[i].delivered - s.tasks[i].release);
-    plan.push_back(log[i].planSeconds);
-    m.makespan = std::max(m.makespan, log[i].delivered);
-  }
-  if (!service.empty()) {
-    m.serviceMean = std::accumulate(service.begin(), service.end(), 0.0) / service.size();
-    m.planMean = std::accumulate(plan.begin(), plan.end(), 0.0) / plan.size();
-  }
-  m.serviceP95 = quantile(service, 0.95);
-  m.planP99 = quantile(plan, 0.99);
-  m.throughput = m.makespan > 0.0 ? 100.0 * m.delivered / m.makespan : 0.0;
-  return m;
-}
-
-}  // namespace wfsim
+}  // namespace wfsim::lifelong

@@ -129,6 +129,7 @@ GridMap parseMovingAiMap(std::istream& in, const std::string& fileName) {
         case '.':
         case 'G':
         case 'S':
+        case 'E':  // LoRR: emitter and service points are free
           blocked.push_back(0);
           break;
         case '@':

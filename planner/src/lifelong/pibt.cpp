@@ -1,0 +1,307 @@
+// Lifelong PIBT (Okumura, Machida, Défago, Tamura, AIJ 2022): each time step every robot takes
+// one unit step on the 4-connected grid (or waits) toward its current errand. Robots are taken
+// by priority, the time since their goal last changed; a robot whose best cell is held by one
+// that has not moved yet lends it its priority, and when that one finds no cell, tries its next.
+// The run follows LoRR's loop: the scheduler gives free robots tasks, the robots move, every
+// robot standing on its next errand reaches it (one errand per step), and each finished task
+// reveals the next one of the tasks file.
+//
+// A robot's state is its cell; robots that turn add a heading to it (State) and the turning
+// actions to successors(), and the rest stays as it is.
+
+#include <algorithm>
+#include <cmath>
+
+#include "discrete/grid_graph.hpp"
+#include "engines.hpp"
+#include "goal_distances.hpp"
+#include "scheduler.hpp"
+#include "wfsim/errors.hpp"
+#include "wfsim/rng.hpp"
+
+namespace wfsim::lifelong {
+
+namespace {
+
+constexpr int kNone = -1;
+
+// Where a robot is at a time step.
+struct State {
+  int cell = kNone;
+};
+
+struct Robot {
+  State state;
+  int goal = kNone;                                // the cell it heads for
+  const GoalDistances::Dist* distances = nullptr;  // to `goal`
+  int task = kNone;                                // its task's log id
+  long long goalSince = 0;                         // the step its goal was set
+  double tieBreak = 0.0;                           // in [0, 1): a fixed order among equals
+};
+
+// Distance-table memory before the least recently used ones go (a warehouse's every goal fits).
+constexpr std::size_t kDistanceBudget = std::size_t{3} << 30;
+
+class LifelongPibt {
+ public:
+  LifelongPibt(const Scenario& s, const LifelongOptions& o)
+      : s_(s),
+        o_(o),
+        graph_(s.map),
+        distances_(graph_, kDistanceBudget),
+        scheduler_(s, graph_, distances_, o.scheduler),
+        rng_(o.seed),
+        now_(graph_.cells(), kNone),
+        next_(graph_.cells(), kNone) {
+    step_ = s.agents.empty() ? 1.0 : 1.0 / s.agents.front().speed;
+    robots_.resize(s.agents.size());
+    plan_.schedule.resize(s.agents.size());
+    for (std::size_t i = 0; i < s.agents.size(); ++i) {
+      Robot& r = robots_[i];
+      r.state.cell = s.map.index(s.agents[i].start);
+      r.tieBreak = rng_.uniform();
+      setGoal(static_cast<int>(i), r.state.cell, 0);
+      plan_.schedule[i].name = s.agents[i].name;
+      plan_.schedule[i].trajectory.points.push_back({0.0, centerOf(s.agents[i].start)});
+    }
+    order_.resize(robots_.size());
+    nextOf_.assign(robots_.size(), kNone);
+  }
+
+  LifelongRun run() {
+    LifelongRun out;
+    const double begin = threadSeconds();
+    const long long cap = o_.steps > 0 ? o_.steps : kNoProgressSteps;
+    long long lastProgress = 0;
+    std::vector<int> freed;
+    for (t_ = 0; t_ < (o_.steps > 0 ? o_.steps : t_ + 1); ++t_) {
+      const double stepBegin = threadSeconds();
+      // The scheduler gives free robots tasks (the start kit's order: schedule, then plan).
+      freed.clear();
+      for (std::size_t i = 0; i < robots_.size(); ++i) {
+        if (robots_[i].task == kNone) freed.push_back(static_cast<int>(i));
+      }
+      scheduler_.release(static_cast<double>(t_) * step_);
+      for (const auto& [robot, id] :
+           scheduler_.assign(freed, cellsOf(), static_cast<double>(t_) * step_)) {
+        robots_[robot].task = id;
+        setGoal(robot, firstOpenErrand(id), t_);
+      }
+      planStep();
+      const double seconds = threadSeconds() - stepBegin;
+      stepMax_ = std::max(stepMax_, seconds);
+      stepSeconds_.push_back(seconds);
+      if (o_.onTask) o_.onTask(-1, seconds);
+      move();
+      if (reachErrands()) lastProgress = t_ + 1;
+      if (o_.steps == 0 && scheduler_.allDone()) {
+        ++t_;
+        break;
+      }
+      if (std::isfinite(o_.timeLimit) && threadSeconds() - begin > o_.timeLimit) {
+        out.timedOut = true;
+        out.message = "the time limit of " + std::to_string(o_.timeLimit) +
+                      " s ran out after step " + std::to_string(t_ + 1);
+        ++t_;
+        break;
+      }
+      if (o_.steps == 0 && t_ + 1 - lastProgress >= cap) {
+        out.message = "no errand was reached in " + std::to_string(cap) +
+                      " steps; stopped at t = " + std::to_string(t_ + 1);
+        ++t_;
+        break;
+      }
+    }
+    const double total = threadSeconds() - begin;
+    out.log = scheduler_.takeLog();
+    out.metrics = lifelongMetrics(s_, out.log);
+    out.metrics.planTotal = total;
+    out.metrics.steps = t_;
+    double planning = 0.0;
+    for (double x : stepSeconds_) planning += x;
+    out.metrics.stepMean = t_ > 0 ? planning / static_cast<double>(t_) : 0.0;
+    out.metrics.stepMax = stepMax_;
+    for (const Agent& a : s_.agents) out.radius = std::max(out.radius, a.radius);
+    out.complete = out.message.empty();
+    out.stepSeconds = std::move(stepSeconds_);
+    out.plan = std::move(plan_);
+    Plan& plan = out.plan;
+    const LifelongMetrics& m = out.metrics;
+    plan.stats.set("algorithm", std::string("lifelong-pibt"));
+    plan.stats.set("solved", out.complete);
+    plan.stats.set("runtime", total);
+    plan.stats.set("flowtime", flowtimeOf(plan));
+    plan.stats.set("makespan", makespanOf(plan));
+    plan.stats.set("scheduler", scheduler_.name());
+    plan.stats.set("steps", m.steps);
+    plan.stats.set("tasks", m.tasks);
+    plan.stats.set("delivered", m.delivered);
+    plan.stats.set("tasks_finished", m.delivered);
+    plan.stats.set("throughput", m.throughput);
+    plan.stats.set("service_time_mean", m.serviceMean);
+    plan.stats.set("service_time_p95", m.serviceP95);
+    plan.stats.set("task_makespan", m.makespan);
+    plan.stats.set("plan_time_total", m.planTotal);
+    plan.stats.set("planning_time_per_step_mean", m.stepMean);
+    plan.stats.set("planning_time_per_step_max", m.stepMax);
+    plan.stats.set("radius", out.radius);
+    plan.stats.set("distance_tables_built", distances_.built());
+    if (!out.message.empty()) plan.stats.set("message", out.message);
+    return out;
+  }
+
+ private:
+  // Without --steps a run ends when every task is done, or after this many steps without an
+  // errand reached (a task no robot can reach).
+  static constexpr long long kNoProgressSteps = 100'000;
+
+  std::vector<int> cellsOf() const {
+    std::vector<int> cells(robots_.size());
+    for (std::size_t i = 0; i < robots_.size(); ++i) cells[i] = robots_[i].state.cell;
+    return cells;
+  }
+
+  int firstOpenErrand(int id) const {
+    const TaskRecord& r = scheduler_.record(id);
+    return s_.map.index(taskOf(s_, r).errands[r.reached.size()]);
+  }
+
+  void setGoal(int i, int goal, long long step) {
+    Robot& r = robots_[i];
+    if (r.goal == goal) return;
+    if (r.goal != kNone) distances_.release(r.goal);
+    r.goal = goal;
+    r.distances = distances_.hold(goal);
+    r.goalSince = step;
+  }
+
+  // The cells robot i may be at next: its neighbours and its own (the wait), at most five.
+  int successors(int i, std::array<int, 5>& cells) const {
+    const int v = robots_[i].state.cell;
+    int n = 0;
+    for (int k = 0; k < 4; ++k) {
+      const int u = graph_.next(v, k);
+      if (u >= 0) cells[n++] = u;
+    }
+    cells[n++] = v;
+    return n;
+  }
+
+  // One PIBT step: nextOf_ for every robot.
+  void planStep() {
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      order_[i] = static_cast<int>(i);
+      now_[robots_[i].state.cell] = static_cast<int>(i);
+    }
+    // Highest priority first: the longest on its way to the current goal; robots without a task
+    // last; ties by the fixed random order.
+    auto priority = [&](int i) {
+      const Robot& r = robots_[i];
+      return (r.task == kNone ? -1.0 : static_cast<double>(t_ - r.goalSince)) + r.tieBreak;
+    };
+    std::sort(order_.begin(), order_.end(),
+              [&](int a, int b) { return priority(a) > priority(b); });
+    for (int i : order_) {
+      if (nextOf_[i] == kNone) plan(i);
+    }
+  }
+
+  bool plan(int i) {
+    const Robot& r = robots_[i];
+    const int v = r.state.cell;
+    std::array<int, 5> c;
+    const int count = successors(i, c);
+    // By distance to the goal, ties at random; insertion sort of at most five.
+    double key[5];
+    for (int k = 0; k < count; ++k) {
+      const int d = distances_.at(r.distances, c[k]);
+      key[k] = (d < 0 ? 1e9 : d) + rng_.uniform();
+      for (int q = k; q > 0 && key[q] < key[q - 1]; --q) {
+        std::swap(key[q], key[q - 1]);
+        std::swap(c[q], c[q - 1]);
+      }
+    }
+    for (int k = 0; k < count; ++k) {
+      const int u = c[k];
+      if (next_[u] != kNone) continue;
+      const int j = now_[u];
+      if (j != kNone && j != i && nextOf_[j] == v) continue;  // a swap
+      next_[u] = i;
+      nextOf_[i] = u;
+      if (j != kNone && j != i && nextOf_[j] == kNone && !plan(j)) continue;
+      return true;
+    }
+    next_[v] = i;
+    nextOf_[i] = v;
+    return false;
+  }
+
+  // Every robot to its next cell; the trajectories grow by one step, straight runs and waits
+  // merged (a waypoint at each corner, start and end of a wait).
+  void move() {
+    const double t1 = static_cast<double>(t_ + 1) * step_;
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      Robot& r = robots_[i];
+      const int from = r.state.cell, to = nextOf_[i];
+      now_[from] = kNone;
+      next_[to] = kNone;
+      nextOf_[i] = kNone;
+      r.state.cell = to;
+      auto& pts = plan_.schedule[i].trajectory.points;
+      pts.push_back({t1, centerOf(s_.map.cellAt(to))});
+      const std::size_t n = pts.size();
+      if (n < 3) continue;
+      const Waypoint& a = pts[n - 3];
+      const Waypoint& m = pts[n - 2];
+      const Waypoint& c = pts[n - 1];
+      if (((m.p - a.p) * (c.t - m.t) - (c.p - m.p) * (m.t - a.t)).squaredNorm() < 1e-18) {
+        pts[n - 2] = c;
+        pts.pop_back();
+      }
+    }
+  }
+
+  // At t + 1: every robot on its next errand reaches it; returns whether any did.
+  bool reachErrands() {
+    const double t1 = static_cast<double>(t_ + 1) * step_;
+    bool any = false;
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      Robot& r = robots_[i];
+      if (r.task == kNone || r.state.cell != r.goal) continue;
+      any = true;
+      if (scheduler_.reach(r.task, t1)) {
+        r.task = kNone;
+        setGoal(static_cast<int>(i), r.state.cell, t_ + 1);
+      } else {
+        setGoal(static_cast<int>(i), firstOpenErrand(r.task), t_ + 1);
+      }
+    }
+    return any;
+  }
+
+  const Scenario& s_;
+  const LifelongOptions& o_;
+  discrete::GridGraph graph_;
+  GoalDistances distances_;
+  Scheduler scheduler_;
+  Rng rng_;
+  double step_ = 1.0;
+  long long t_ = 0;
+  double stepMax_ = 0.0;
+  std::vector<double> stepSeconds_;
+  std::vector<Robot> robots_;
+  std::vector<int> order_;
+  std::vector<int> now_;     // cell -> robot there, kNone
+  std::vector<int> next_;    // cell -> robot going there this step, kNone
+  std::vector<int> nextOf_;  // robot -> its next cell, kNone before it is decided
+  Plan plan_;
+};
+
+}  // namespace
+
+LifelongRun runPibt(const Scenario& scenario, const LifelongOptions& options) {
+  LifelongPibt pibt(scenario, options);
+  return pibt.run();
+}
+
+}  // namespace wfsim::lifelong

@@ -1,0 +1,139 @@
+#include "scheduler.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "wfsim/errors.hpp"
+
+namespace wfsim::lifelong {
+
+Scheduler::Scheduler(const Scenario& scenario, const discrete::GridGraph& graph,
+                     GoalDistances& /*distances*/, const std::string& rule)
+    : s_(scenario),
+      graph_(graph),
+      rule_(rule),
+      waitingAt_(graph.cells()),
+      robotTasks_(scenario.agents.size(), 0),
+      stamp_(graph.cells(), 0) {
+  if (rule_ != "greedy") {
+    throw InputError("--scheduler", "unknown scheduler '" + rule_ + "' (greedy)");
+  }
+  if (s_.lorr && s_.lorr->edition == 2023 && !s_.lorr->taskAssignmentStrategy.empty()) {
+    rule_ = "lorr-2023-" + s_.lorr->taskAssignmentStrategy;
+  }
+  if (s_.lorr) {
+    if (s_.lorr->edition != 2023) {
+      const int count = s_.lorr->revealCount(static_cast<int>(s_.agents.size()));
+      for (int k = 0; k < count; ++k) reveal(0.0);
+    }
+    return;
+  }
+  releaseOrder_.resize(s_.tasks.size());
+  std::iota(releaseOrder_.begin(), releaseOrder_.end(), 0);
+  std::stable_sort(releaseOrder_.begin(), releaseOrder_.end(),
+                   [&](int a, int b) { return s_.tasks[a].release < s_.tasks[b].release; });
+  log_.resize(s_.tasks.size());
+  for (std::size_t k = 0; k < s_.tasks.size(); ++k) {
+    log_[k].task = static_cast<int>(k);
+    log_[k].released = s_.tasks[k].release;
+  }
+}
+
+void Scheduler::reveal(double t) {
+  const int id = static_cast<int>(log_.size());
+  log_.push_back({});
+  log_.back().task = id % static_cast<int>(s_.tasks.size());
+  log_.back().released = t;
+  wait(id);
+}
+
+void Scheduler::wait(int id) {
+  const Task& t = taskOf(s_, log_[id]);
+  waitingAt_[static_cast<std::size_t>(s_.map.index(t.pickup()))].push_back(id);
+  ++waiting_;
+}
+
+void Scheduler::release(double now) {
+  while (nextRelease_ < releaseOrder_.size() &&
+         s_.tasks[releaseOrder_[nextRelease_]].release <= now) {
+    wait(releaseOrder_[nextRelease_++]);
+  }
+}
+
+int Scheduler::nearestWaiting(int cell) {
+  if (++run_ == 0) {
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    run_ = 1;
+  }
+  queue_.clear();
+  queue_.push_back(cell);
+  stamp_[cell] = run_;
+  for (std::size_t head = 0; head < queue_.size(); ++head) {
+    const int c = queue_[head];
+    if (!waitingAt_[c].empty()) return c;
+    for (int k = 0; k < 4; ++k) {
+      const int n = graph_.next(c, k);
+      if (n < 0 || stamp_[n] == run_) continue;
+      stamp_[n] = run_;
+      queue_.push_back(n);
+    }
+  }
+  return -1;
+}
+
+std::vector<std::pair<int, int>> Scheduler::assign(const std::vector<int>& freeRobots,
+                                                   const std::vector<int>& cells, double now) {
+  std::vector<std::pair<int, int>> out;
+  const bool lorr2023 = s_.lorr && s_.lorr->edition == 2023;
+  const long long m = static_cast<long long>(s_.tasks.size());
+  for (int robot : freeRobots) {
+    int id = -1;
+    if (lorr2023) {
+      const std::string& rule = s_.lorr->taskAssignmentStrategy;
+      const long long team = static_cast<long long>(s_.agents.size());
+      long long line = -1;
+      if (rule == "greedy") {
+        if (nextLine_ < m) line = nextLine_++;
+      } else {
+        line = robot + robotTasks_[robot] * team;
+        if (rule != "roundrobin" && line >= m) line = -1;  // roundrobin_fixed: the file once
+        line = line < 0 ? -1 : line % m;
+      }
+      if (line < 0) continue;
+      ++robotTasks_[robot];
+      id = static_cast<int>(log_.size());
+      log_.push_back({});
+      log_.back().task = static_cast<int>(line);
+      log_.back().released = now;
+    } else {
+      if (waiting_ == 0) break;
+      const int cell = nearestWaiting(cells[robot]);
+      if (cell < 0) continue;
+      std::vector<int>& here = waitingAt_[cell];
+      id = here.front();
+      here.erase(here.begin());
+      --waiting_;
+    }
+    TaskRecord& r = log_[id];
+    r.robot = robot;
+    r.assigned = now;
+    out.push_back({robot, id});
+  }
+  return out;
+}
+
+bool Scheduler::reach(int id, double t) {
+  TaskRecord& r = log_[id];
+  r.reached.push_back(t);
+  if (r.reached.size() < taskOf(s_, r).errands.size()) return false;
+  ++finished_;
+  if (s_.lorr && s_.lorr->edition != 2023) reveal(t);
+  return true;
+}
+
+bool Scheduler::allDone() const {
+  if (s_.lorr) return false;
+  return finished_ == static_cast<long long>(s_.tasks.size());
+}
+
+}  // namespace wfsim::lifelong
