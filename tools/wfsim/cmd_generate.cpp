@@ -3,6 +3,7 @@
 
 #include "commands.hpp"
 #include "inputs.hpp"
+#include "wfsim/endpoint_map.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/plan.hpp"
 #include "wfsim/wfi.hpp"
@@ -22,7 +23,10 @@ void addGenerateCommand(CLI::App& app, Registry& registry) {
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("generate", "Write a well-formed scenario drawn at random");
-  sub->add_option("--map", opt->map, "MovingAI .map file")->required();
+  sub->add_option("--map", opt->map,
+                  "MovingAI .map file (lifelong: also pibt2's .map.pd or RHCR's Kiva map, whose "
+                  "marked endpoints are taken)")
+      ->required();
   sub->add_option("--agents", opt->agents, "Number of agents")
       ->required()
       ->check(CLI::PositiveNumber);
@@ -44,7 +48,14 @@ void addGenerateCommand(CLI::App& app, Registry& registry) {
                   "Lifelong: parking endpoints (default and at least: --agents)")
       ->check(CLI::NonNegativeNumber);
   registry.add(sub, [opt] {
-    const GridMap map = loadMovingAiMap(opt->map);
+    // A map that marks its endpoints (pibt2's .map.pd, RHCR's Kiva map) gives them; the
+    // scenario then holds its grid inline.
+    const std::optional<EndpointMap> marked = loadEndpointMap(opt->map);
+    if (marked && opt->tasks < 0) {
+      throw InputError(opt->map,
+                       "is a " + marked->format + ": it is for lifelong scenarios (--tasks)");
+    }
+    const GridMap map = marked ? marked->map : loadMovingAiMap(opt->map);
     std::filesystem::path mapRef = std::filesystem::path(opt->map).filename();
     if (!opt->output.empty()) {
       // Name the map relative to where the scenario is written.
@@ -52,11 +63,14 @@ void addGenerateCommand(CLI::App& app, Registry& registry) {
       mapRef = std::filesystem::relative(std::filesystem::absolute(opt->map), outDir);
     }
     const bool lifelong = opt->tasks >= 0;
-    const Scenario s = lifelong ? generateLifelong(map, mapRef.string(), opt->agents, opt->parking,
-                                                   opt->tasks, opt->taskRate, opt->seed)
-                                : generateWellFormed(map, mapRef.string(), opt->agents, opt->seed,
-                                                     opt->layout == "warehouse" ? Layout::kWarehouse
-                                                                                : Layout::kRandom);
+    const Scenario s =
+        marked ? generateLifelong(*marked, "", opt->agents, opt->parking, opt->tasks, opt->taskRate,
+                                  opt->seed)
+        : lifelong
+            ? generateLifelong(map, mapRef.string(), opt->agents, opt->parking, opt->tasks,
+                               opt->taskRate, opt->seed)
+            : generateWellFormed(map, mapRef.string(), opt->agents, opt->seed,
+                                 opt->layout == "warehouse" ? Layout::kWarehouse : Layout::kRandom);
     std::ostringstream text;
     text << "# wfsim generate --map " << opt->map << " --agents " << opt->agents << " --seed "
          << opt->seed;

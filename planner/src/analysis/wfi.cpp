@@ -57,6 +57,13 @@ WellFormedReport checkWellFormedMapd(const Scenario& s) {
     endpoint[map.index(c)] = 1;
     owner.emplace(map.index(c), "parking endpoint " + toString(c));
   }
+  // A LoRR problem's parking endpoints are its robots' starts.
+  if (s.lorr) {
+    for (const Agent& a : s.agents) {
+      owner[map.index(a.start)] =
+          "parking endpoint " + toString(a.start) + " (the start of '" + a.name + "')";
+    }
+  }
   for (const Task& t : s.tasks) {
     for (std::size_t k = 0; k < t.errands.size(); ++k) {
       const Cell cell = t.errands[k];
@@ -356,50 +363,68 @@ Scenario generateWellFormed(const GridMap& map, const std::string& mapFile, int 
   return s;
 }
 
-Scenario generateLifelong(const GridMap& map, const std::string& mapFile, int agents, int parking,
-                          int tasks, double rate, std::uint64_t seed) {
-  if (agents <= 0) throw InputError("--agents", "must be positive");
-  if (tasks < 0) throw InputError("--tasks", "must not be negative");
-  if (!(rate > 0.0) || !std::isfinite(rate)) throw InputError("--task-rate", "must be positive");
-  parking = std::max(parking, agents);
-  Rng rng(seed);
-  int minX = map.width(), maxX = -1;
+namespace {
+
+// The zones of a warehouse map, by a rule that holds on any layout: the walls are the blocked
+// cells joined (4-connected) to the map's edge, the shelves every other blocked cell. Parking
+// pools: the free cells at least two columns left or right of the shelves' extent, then those at
+// least two rows above or below it; task endpoints: the other free cells beside a shelf. On a map
+// without walls this is the rule the generator always had (so its scenarios stay the same).
+struct WarehouseZones {
+  std::vector<int> sideMargins, endMargins, besideShelves;
+};
+
+WarehouseZones warehouseZones(const GridMap& map) {
+  std::vector<std::uint8_t> wall(map.cellCount(), 0);
+  std::vector<int> stack;
   for (int i = 0; i < map.cellCount(); ++i) {
     const Cell c = map.cellAt(i);
-    if (map.blocked(c)) minX = std::min(minX, c.x), maxX = std::max(maxX, c.x);
+    const bool edge = c.x == 0 || c.y == 0 || c.x == map.width() - 1 || c.y == map.height() - 1;
+    if (edge && map.blocked(c) && !wall[i]) {
+      wall[i] = 1;
+      stack.push_back(i);
+    }
+    while (!stack.empty()) {
+      const Cell u = map.cellAt(stack.back());
+      stack.pop_back();
+      for (int k = 0; k < 4; ++k) {
+        const Cell n = discrete::neighbour(u, k);
+        if (!map.inBounds(n) || !map.blocked(n) || wall[map.index(n)]) continue;
+        wall[map.index(n)] = 1;
+        stack.push_back(map.index(n));
+      }
+    }
+  }
+  auto shelf = [&](Cell c) { return map.inBounds(c) && map.blocked(c) && !wall[map.index(c)]; };
+  int minX = map.width(), maxX = -1, minY = map.height(), maxY = -1;
+  for (int i = 0; i < map.cellCount(); ++i) {
+    const Cell c = map.cellAt(i);
+    if (!shelf(c)) continue;
+    minX = std::min(minX, c.x), maxX = std::max(maxX, c.x);
+    minY = std::min(minY, c.y), maxY = std::max(maxY, c.y);
   }
   if (maxX < 0) throw InputError("--tasks", "lifelong scenarios need a map with shelves");
-  std::vector<int> parkingPool, taskPool;
+  WarehouseZones z;
   for (int i = 0; i < map.cellCount(); ++i) {
     const Cell c = map.cellAt(i);
     if (map.blocked(c)) continue;
     if (c.x <= minX - 2 || c.x >= maxX + 2) {
-      parkingPool.push_back(i);
+      z.sideMargins.push_back(i);
       continue;
     }
+    if (c.y <= minY - 2 || c.y >= maxY + 2) z.endMargins.push_back(i);
     bool besideShelf = false;
-    for (int k = 0; k < 4; ++k) {
-      const Cell n = discrete::neighbour(c, k);
-      besideShelf |= map.inBounds(n) && map.blocked(n);
-    }
-    if (besideShelf) taskPool.push_back(i);
+    for (int k = 0; k < 4; ++k) besideShelf |= shelf(discrete::neighbour(c, k));
+    if (besideShelf) z.besideShelves.push_back(i);
   }
-  rng.shuffle(parkingPool);
-  rng.shuffle(taskPool);
-  EndpointDrawer drawer(map);
-  std::vector<int> parkingCells, taskCells;
-  std::size_t next = 0;
-  for (int cell = -1; static_cast<int>(parkingCells.size()) < parking &&
-                      drawer.drawFrom(parkingPool, next, cell);) {
-    parkingCells.push_back(cell);
-  }
-  if (static_cast<int>(parkingCells.size()) < parking) {
-    throw InputError("--agents", "the margins beside the shelves hold only " +
-                                     std::to_string(parkingCells.size()) + " of the " +
-                                     std::to_string(parking) + " parking endpoints");
-  }
-  next = 0;
-  for (int cell = -1; drawer.drawFrom(taskPool, next, cell);) taskCells.push_back(cell);
+  return z;
+}
+
+// Robots on the first `agents` parking cells, and `tasks` tasks between two distinct task cells
+// released as a Poisson stream of `rate` per time unit.
+Scenario lifelongScenario(const GridMap& map, const std::string& mapFile, int agents,
+                          const std::vector<int>& parkingCells, const std::vector<int>& taskCells,
+                          int tasks, double rate, Rng& rng) {
   if (taskCells.size() < 2) {
     throw InputError("--tasks", "the map has room for " + std::to_string(taskCells.size()) +
                                     " task endpoints beside its shelves; a task needs two");
@@ -429,6 +454,75 @@ Scenario generateLifelong(const GridMap& map, const std::string& mapFile, int ag
     s.tasks.push_back(task);
   }
   return s;
+}
+
+void checkLifelongCounts(int agents, int tasks, double rate) {
+  if (agents <= 0) throw InputError("--agents", "must be positive");
+  if (tasks < 0) throw InputError("--tasks", "must not be negative");
+  if (!(rate > 0.0) || !std::isfinite(rate)) throw InputError("--task-rate", "must be positive");
+}
+
+}  // namespace
+
+Scenario generateLifelong(const GridMap& map, const std::string& mapFile, int agents, int parking,
+                          int tasks, double rate, std::uint64_t seed) {
+  checkLifelongCounts(agents, tasks, rate);
+  parking = std::max(parking, agents);
+  Rng rng(seed);
+  WarehouseZones zones = warehouseZones(map);
+  std::vector<int>& parkingPool = zones.sideMargins;
+  std::vector<int>& taskPool = zones.besideShelves;
+  rng.shuffle(parkingPool);
+  rng.shuffle(taskPool);
+  EndpointDrawer drawer(map);
+  std::vector<int> parkingCells, taskCells;
+  std::size_t next = 0;
+  for (int cell = -1; static_cast<int>(parkingCells.size()) < parking &&
+                      drawer.drawFrom(parkingPool, next, cell);) {
+    parkingCells.push_back(cell);
+  }
+  // Too few at the sides: the ends above and below the shelves too (drawn only then, so that
+  // the scenarios of maps whose sides suffice stay what they were).
+  if (static_cast<int>(parkingCells.size()) < parking && !zones.endMargins.empty()) {
+    std::vector<int>& ends = zones.endMargins;
+    rng.shuffle(ends);
+    next = 0;
+    for (int cell = -1;
+         static_cast<int>(parkingCells.size()) < parking && drawer.drawFrom(ends, next, cell);) {
+      parkingCells.push_back(cell);
+    }
+    // An end cell beside a shelf is parking now, not a task endpoint.
+    std::vector<std::uint8_t> isParking(map.cellCount(), 0);
+    for (int c : parkingCells) isParking[c] = 1;
+    taskPool.erase(
+        std::remove_if(taskPool.begin(), taskPool.end(), [&](int c) { return isParking[c] != 0; }),
+        taskPool.end());
+  }
+  if (static_cast<int>(parkingCells.size()) < parking) {
+    throw InputError("--agents", "the margins beside the shelves hold only " +
+                                     std::to_string(parkingCells.size()) + " of the " +
+                                     std::to_string(parking) + " parking endpoints");
+  }
+  next = 0;
+  for (int cell = -1; drawer.drawFrom(taskPool, next, cell);) taskCells.push_back(cell);
+  return lifelongScenario(map, mapFile, agents, parkingCells, taskCells, tasks, rate, rng);
+}
+
+Scenario generateLifelong(const EndpointMap& m, const std::string& mapFile, int agents, int parking,
+                          int tasks, double rate, std::uint64_t seed) {
+  checkLifelongCounts(agents, tasks, rate);
+  parking = std::max(parking, agents);
+  if (static_cast<int>(m.parking.size()) < parking) {
+    throw InputError("--agents", "the " + m.format + " marks " + std::to_string(m.parking.size()) +
+                                     " parking endpoints, fewer than " + std::to_string(parking));
+  }
+  Rng rng(seed);
+  std::vector<int> parkingCells, taskCells;
+  for (const Cell& c : m.parking) parkingCells.push_back(m.map.index(c));
+  for (const Cell& c : m.taskEndpoints) taskCells.push_back(m.map.index(c));
+  rng.shuffle(parkingCells);
+  parkingCells.resize(static_cast<std::size_t>(parking));
+  return lifelongScenario(m.map, mapFile, agents, parkingCells, taskCells, tasks, rate, rng);
 }
 
 }  // namespace wfsim

@@ -191,7 +191,17 @@ Scenario loadLorrProblem(const std::filesystem::path& path) {
 
 Scenario parseLorrProblem(const std::string& jsonText, const std::filesystem::path& path) {
   const std::string file = path.string();
-  const YAML::Node root = loadText(jsonText, file);
+  YAML::Node root;
+  try {
+    root = loadText(jsonText, file);
+  } catch (const InputError& e) {
+    // The reader is YAML's; the file is JSON.
+    std::string message = e.what();
+    if (const std::size_t at = message.find("YAML syntax error"); at != std::string::npos) {
+      message.replace(at, 4, "JSON");
+    }
+    throw InputError("", message);
+  }
   if (!root.IsMap()) throw InputError(file, "a LoRR problem must be a JSON object");
   static const std::set<std::string> known = {
       "mapFile", "agentFile",    "teamSize",  "taskFile",    "numTasksReveal",
