@@ -46,6 +46,9 @@ struct Contact {
   Vec2 pb = Vec2::Zero();
 };
 
+// The contact of two pieces whose first overlap (firstOverlap) is at t.
+Contact contactOf(const Motion& a, double ra, const Motion& b, double rb, double t);
+
 // The first contact of two trajectories, each resting at its last waypoint forever after.
 std::optional<Contact> firstContact(const Trajectory& a, double ra, const Trajectory& b, double rb);
 

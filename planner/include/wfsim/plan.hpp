@@ -57,6 +57,10 @@ void fillCommonStatistics(Plan& plan, const Scenario& scenario, const std::strin
                           const LowerBounds* lowerBounds = nullptr);
 
 void writePlanYaml(std::ostream& out, const Plan& plan);
+// The same, every trajectory of unit steps of `unitStep` time units (when > 0) in the compact
+// form "steps of T from X,Y: R5 W3 D2 ..." (one move repeated N times a token), which the plan
+// readers take as well.
+void writePlanYaml(std::ostream& out, const Plan& plan, double unitStep);
 // Writes to a temporary file beside `path` and renames it, so no half-written plan is left.
 void writePlanFile(const std::filesystem::path& path, const Plan& plan);
 Plan readPlanFile(const std::filesystem::path& path);

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <unordered_map>
 
 #include "wfsim/collision.hpp"
 
@@ -75,19 +76,25 @@ struct Filed {
   long long bucket;
   double t0, t1;
   int agent;
+  int motion;  // its piece in the agent's motionsOf
   bool operator<(const Filed& o) const {
     return bucket != o.bucket ? bucket < o.bucket : t0 < o.t0;
   }
 };
 
-// The candidate pairs of agents: every piece is cut along its path into stretches of at most one
-// bucket (a square of side g >= the widest disc), each filed with its own time window under the
-// buckets its swept disc may reach. Two agents are a candidate when stretches of theirs share a
-// bucket with overlapping windows. The work grows with the paths' lengths, never with how long an
-// agent waits or rests (a rest is one stretch with an endless window), and no time is rounded to
-// an integer slot.
-std::vector<std::pair<int, int>> candidatePairs(const Scenario& s, const Plan& plan,
-                                                const std::vector<bool>& skip) {
+// The first contact of every pair of agents that touch, as firstContact finds it. Every piece
+// is cut along its path into stretches of at most one bucket (a square of side g >= the widest
+// disc), each filed with its own time window under the buckets its swept disc may reach; two
+// discs that overlap at t have stretches in a common bucket whose windows hold t. So the pieces
+// of two agents that share a bucket with overlapping windows are all the piece pairs that can
+// overlap, and each such pair is tested in closed form; of a pair of agents' overlapping piece
+// pairs the first in firstContact's walk (whose windows follow one another in time) is the one
+// whose common window starts first. The work grows with the paths' lengths and the crowding,
+// never with how long an agent waits or rests (a rest is one stretch with an endless window) or
+// with how many agents pass near each other at other times, and no time is rounded to a slot.
+std::vector<std::pair<std::pair<int, int>, Contact>> pairContacts(const Scenario& s,
+                                                                  const Plan& plan,
+                                                                  const std::vector<bool>& skip) {
   const std::size_t n = std::min(s.agents.size(), plan.schedule.size());
   double rmax = 0.0;
   for (std::size_t i = 0; i < n; ++i) rmax = std::max(rmax, s.agents[i].radius);
@@ -104,25 +111,32 @@ std::vector<std::pair<int, int>> candidatePairs(const Scenario& s, const Plan& p
     return std::array<long long, 4>{bucketOf(lo.x(), x0, nx), bucketOf(hi.x(), x0, nx),
                                     bucketOf(lo.y(), y0, ny), bucketOf(hi.y(), y0, ny)};
   };
-  // Calls visit(agent, pa, pb, ta, tb, r) for every stretch of every checked agent.
+  std::vector<std::vector<Motion>> motions(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!skip[i]) motions[i] = motionsOf(plan.schedule[i].trajectory, kInfinity);
+  }
+  // Calls visit(agent, motion, pa, pb, ta, tb, r) for every stretch of every checked agent.
   auto forEachStretch = [&](auto&& visit) {
     for (std::size_t i = 0; i < n; ++i) {
       if (skip[i]) continue;
       const double r = s.agents[i].radius;
-      for (const Motion& m : motionsOf(plan.schedule[i].trajectory, kInfinity)) {
+      const std::vector<Motion>& ms = motions[i];
+      for (std::size_t k = 0; k < ms.size(); ++k) {
+        const Motion& m = ms[k];
+        const int agent = static_cast<int>(i), motion = static_cast<int>(k);
         const Vec2 a = m.p0;
         if (m.v.isZero() || !std::isfinite(m.t1)) {
-          visit(static_cast<int>(i), a, a, m.t0, m.t1, r);
+          visit(agent, motion, a, a, m.t0, m.t1, r);
           continue;
         }
         const Vec2 b = m.at(m.t1);
         const int pieces = std::max(static_cast<int>(std::ceil((b - a).norm() / g)), 1);
-        for (int k = 0; k < pieces; ++k) {
-          const double fa = static_cast<double>(k) / pieces;
-          const double fb = static_cast<double>(k + 1) / pieces;
+        for (int q = 0; q < pieces; ++q) {
+          const double fa = static_cast<double>(q) / pieces;
+          const double fb = static_cast<double>(q + 1) / pieces;
           const double ta = m.t0 + (m.t1 - m.t0) * fa;
-          const double tb = k + 1 == pieces ? m.t1 : m.t0 + (m.t1 - m.t0) * fb;
-          visit(static_cast<int>(i), a + (b - a) * fa, a + (b - a) * fb, ta, tb, r);
+          const double tb = q + 1 == pieces ? m.t1 : m.t0 + (m.t1 - m.t0) * fb;
+          visit(agent, motion, a + (b - a) * fa, a + (b - a) * fb, ta, tb, r);
         }
       }
     }
@@ -130,20 +144,28 @@ std::vector<std::pair<int, int>> candidatePairs(const Scenario& s, const Plan& p
   // Counted first: the table is the validator's largest allocation, and growing it cost a third
   // of the time on 1000-robot plans (copies and fresh pages).
   std::size_t entries = 0;
-  forEachStretch([&](int, const Vec2& pa, const Vec2& pb, double, double, double r) {
+  forEachStretch([&](int, int, const Vec2& pa, const Vec2& pb, double, double, double r) {
     const auto [bx0, bx1, by0, by1] = bucketRange(pa, pb, r);
     entries += static_cast<std::size_t>((bx1 - bx0 + 1) * (by1 - by0 + 1));
   });
   std::vector<Filed> filed;
   filed.reserve(entries);
-  forEachStretch([&](int agent, const Vec2& pa, const Vec2& pb, double ta, double tb, double r) {
-    const auto [bx0, bx1, by0, by1] = bucketRange(pa, pb, r);
-    for (long long by = by0; by <= by1; ++by) {
-      for (long long bx = bx0; bx <= bx1; ++bx) filed.push_back({by * nx + bx, ta, tb, agent});
-    }
-  });
+  forEachStretch(
+      [&](int agent, int motion, const Vec2& pa, const Vec2& pb, double ta, double tb, double r) {
+        const auto [bx0, bx1, by0, by1] = bucketRange(pa, pb, r);
+        for (long long by = by0; by <= by1; ++by) {
+          for (long long bx = bx0; bx <= bx1; ++bx)
+            filed.push_back({by * nx + bx, ta, tb, agent, motion});
+        }
+      });
   std::sort(filed.begin(), filed.end());
-  std::vector<std::pair<int, int>> pairs;
+  // By pair: the overlapping piece pair whose common window starts first.
+  struct First {
+    double lo;
+    int mi, mj;
+    double t;
+  };
+  std::unordered_map<long long, First> first;
   std::vector<const Filed*> active;
   for (std::size_t begin = 0; begin < filed.size();) {
     std::size_t end = begin;
@@ -153,16 +175,39 @@ std::vector<std::pair<int, int>> candidatePairs(const Scenario& s, const Plan& p
       const Filed& f = filed[e];
       std::erase_if(active, [&](const Filed* x) { return x->t1 < f.t0; });
       for (const Filed* x : active) {
-        if (x->agent != f.agent)
-          pairs.emplace_back(std::min(x->agent, f.agent), std::max(x->agent, f.agent));
+        if (x->agent == f.agent) continue;
+        const Filed& a = x->agent < f.agent ? *x : f;
+        const Filed& b = x->agent < f.agent ? f : *x;
+        const Motion& ma = motions[a.agent][a.motion];
+        const Motion& mb = motions[b.agent][b.motion];
+        const double lo = std::max(ma.t0, mb.t0);
+        const long long key = static_cast<long long>(a.agent) * static_cast<long long>(n) + b.agent;
+        const auto it = first.find(key);
+        if (it != first.end() && it->second.lo <= lo) continue;  // a piece pair before it overlaps
+        const std::optional<double> t =
+            firstOverlap(ma, s.agents[a.agent].radius, mb, s.agents[b.agent].radius);
+        if (!t) continue;
+        if (it == first.end()) {
+          first.emplace(key, First{lo, a.motion, b.motion, *t});
+        } else {
+          it->second = First{lo, a.motion, b.motion, *t};
+        }
       }
       active.push_back(&f);
     }
     begin = end;
   }
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  return pairs;
+  std::vector<std::pair<std::pair<int, int>, Contact>> out;
+  out.reserve(first.size());
+  for (const auto& [key, f] : first) {
+    const int i = static_cast<int>(key / static_cast<long long>(n));
+    const int j = static_cast<int>(key % static_cast<long long>(n));
+    out.push_back({{i, j},
+                   contactOf(motions[i][f.mi], s.agents[i].radius, motions[j][f.mj],
+                             s.agents[j].radius, f.t)});
+  }
+  std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  return out;
 }
 
 }  // namespace
@@ -196,17 +241,15 @@ ValidationReport validatePlan(const Scenario& scenario, const Plan& plan) {
       }
     }
   }
-  for (const auto& [i, j] : candidatePairs(scenario, plan, skip)) {
-    const auto contact = firstContact(plan.schedule[i].trajectory, scenario.agents[i].radius,
-                                      plan.schedule[j].trajectory, scenario.agents[j].radius);
-    if (!contact) continue;
+  for (const auto& [pair, contact] : pairContacts(scenario, plan, skip)) {
+    const auto [i, j] = pair;
     Conflict c;
     c.a = i;
     c.b = j;
-    c.t = contact->t;
-    c.pa = plan.schedule[i].trajectory.positionAt(contact->t);
-    c.pb = plan.schedule[j].trajectory.positionAt(contact->t);
-    c.depth = contact->depth;
+    c.t = contact.t;
+    c.pa = plan.schedule[i].trajectory.positionAt(contact.t);
+    c.pb = plan.schedule[j].trajectory.positionAt(contact.t);
+    c.depth = contact.depth;
     report.conflicts.push_back(c);
   }
   std::sort(report.conflicts.begin(), report.conflicts.end(),

@@ -72,6 +72,20 @@ std::optional<double> firstOverlap(const Motion& a, double ra, const Motion& b, 
   return lo + *t;
 }
 
+Contact contactOf(const Motion& x, double ra, const Motion& y, double rb, double t) {
+  const double lo = std::max(x.t0, y.t0);
+  const double hi = std::min(x.t1, y.t1);
+  const Vec2 d0 = x.at(lo) - y.at(lo);
+  const Closest c = closestApproach(d0, x.v - y.v, 0.0, hi - lo);
+  Contact contact;
+  contact.t = t;
+  contact.depth = ra + rb - c.distance;
+  contact.deepestT = lo + c.t;
+  contact.pa = x.at(contact.deepestT);
+  contact.pb = y.at(contact.deepestT);
+  return contact;
+}
+
 std::optional<Contact> firstContact(const Trajectory& a, double ra, const Trajectory& b,
                                     double rb) {
   const auto ma = motionsOf(a, kInfinity);
@@ -80,19 +94,7 @@ std::optional<Contact> firstContact(const Trajectory& a, double ra, const Trajec
   while (i < ma.size() && j < mb.size()) {
     const Motion& x = ma[i];
     const Motion& y = mb[j];
-    if (auto t = firstOverlap(x, ra, y, rb)) {
-      const double lo = std::max(x.t0, y.t0);
-      const double hi = std::min(x.t1, y.t1);
-      const Vec2 d0 = x.at(lo) - y.at(lo);
-      const Closest c = closestApproach(d0, x.v - y.v, 0.0, hi - lo);
-      Contact contact;
-      contact.t = *t;
-      contact.depth = ra + rb - c.distance;
-      contact.deepestT = lo + c.t;
-      contact.pa = x.at(contact.deepestT);
-      contact.pb = y.at(contact.deepestT);
-      return contact;
-    }
+    if (auto t = firstOverlap(x, ra, y, rb)) return contactOf(x, ra, y, rb, *t);
     if (x.t1 < y.t1) {
       ++i;
     } else if (y.t1 < x.t1) {

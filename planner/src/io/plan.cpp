@@ -12,6 +12,7 @@
 
 #include "io/input_file.hpp"
 #include "io/schedule_lines.hpp"
+#include "io/unit_steps.hpp"
 #include "io/yaml_util.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/lower_bounds.hpp"
@@ -126,6 +127,10 @@ StatValue parseScalar(const YAML::Node& node) {
 }  // namespace
 
 void writePlanYaml(std::ostream& out, const Plan& plan) {
+  writePlanYaml(out, plan, 0.0);
+}
+
+void writePlanYaml(std::ostream& out, const Plan& plan, double unitStep) {
   if (!plan.source.scenario.empty() || plan.source.agents > 0) {
     out << "source: {scenario: " << quoteIfNeeded(plan.source.scenario)
         << ", agents: " << plan.source.agents << "}\n";
@@ -134,6 +139,12 @@ void writePlanYaml(std::ostream& out, const Plan& plan) {
   writeStats(out, plan.stats, "  ");
   out << (plan.schedule.empty() ? "schedule: {}\n" : "schedule:\n");
   for (const AgentPlan& a : plan.schedule) {
+    if (unitStep > 0.0) {
+      if (const std::optional<std::string> text = unitStepText(a.trajectory, unitStep)) {
+        out << "  " << quoteIfNeeded(a.name) << ": \"" << *text << "\"\n";
+        continue;
+      }
+    }
     out << "  " << quoteIfNeeded(a.name) << ":\n";
     for (const Waypoint& w : a.trajectory.points) {
       out << "    - {x: " << formatNumber(w.p.x()) << ", y: " << formatNumber(w.p.y())
@@ -206,6 +217,12 @@ void readStats(const std::string& file, const YAML::Node& map, Statistics& into)
 }
 
 Trajectory readWaypoints(const std::string& file, const YAML::Node& list, const std::string& name) {
+  if (list.IsScalar()) {  // the compact form of unit steps (lifelong PIBT runs)
+    if (std::optional<Trajectory> tr = parseUnitSteps(list.Scalar())) return std::move(*tr);
+    throw InputError(where(file, list), "agent '" + name +
+                                            "' is neither a list of {x, y, t} nor 'steps of T "
+                                            "from X,Y: MOVES'");
+  }
   if (!list.IsSequence() || list.size() == 0) {
     throw InputError(where(file, list), "agent '" + name + "' needs a non-empty list of {x, y, t}");
   }

@@ -13,7 +13,10 @@ namespace wfsim {
 
 void writeLifelongRun(std::ostream& out, const Scenario& s, const LifelongRun& run) {
   using yamlutil::formatNumber;
-  writePlanYaml(out, run.plan);
+  // A PIBT run's unit steps in the compact form.
+  const bool unit = run.plan.stats.find("algorithm") &&
+                    std::get<std::string>(*run.plan.stats.find("algorithm")) == "lifelong-pibt";
+  writePlanYaml(out, run.plan, unit && !s.agents.empty() ? 1.0 / s.agents.front().speed : 0.0);
   out << (run.log.empty() ? "tasks: []\n" : "tasks:\n");
   for (std::size_t i = 0; i < run.log.size(); ++i) {
     const TaskRecord& r = run.log[i];
