@@ -33,6 +33,8 @@ constexpr std::size_t kMaxLabelled = 1000;
 constexpr int kContactLines = 8;
 // The followed robot's window: this many cells across the shorter side, unless --zoom says.
 constexpr double kFollowCells = 14.0;
+// How far ahead (time units) the paths of a LoRR run's robots are drawn.
+constexpr double kLorrPathAhead = 10.0;
 
 Rgba withAlpha(Rgba c, double alpha) {
   c.a = static_cast<std::uint8_t>(std::lround(std::clamp(alpha, 0.0, 1.0) * 255.0));
@@ -379,6 +381,7 @@ struct FrameRenderer::Impl {
     shapes.clear();
     pathLines.clear();
     const double lineWidth = std::max(1.2, 0.07 * s);
+    const double pathAhead = scenario.lorr ? kLorrPathAhead : kInfinity;
     for (int i = 0; i < n; ++i) {
       const auto& pts = trajectory(i).points;
       if (pts.empty() || t >= trajectory(i).arrivalTime()) continue;
@@ -389,7 +392,10 @@ struct FrameRenderer::Impl {
                                    [](double value, const Waypoint& p) { return value < p.t; });
       Vec2 from = view.toPixel(trajectory(i).positionAt(t));
       for (; next != pts.end(); ++next) {
-        const Vec2 to = view.toPixel(next->p);
+        // A LoRR run's robots go on for thousands of steps: only their next ones are drawn.
+        const bool last = next->t > t + pathAhead;
+        const Vec2 to = view.toPixel(last ? trajectory(i).positionAt(t + pathAhead) : next->p);
+        if (last) next = std::prev(pts.end());
         if ((to - from).squaredNorm() < 1e-12) continue;
         if (w <= 1.5) {
           pathLines.line(from, to, color);
@@ -729,7 +735,8 @@ const ViewTransform& FrameRenderer::view() const {
 
 void FrameRenderer::setTaskLog(const std::vector<TaskRecord>& log) {
   Impl& m = *impl_;
-  if (log.size() != m.scenario.tasks.size()) {
+  // A LoRR run's log is by task revealed, as many as it revealed.
+  if (log.size() != m.scenario.tasks.size() && !m.scenario.lorr) {
     throw InputError("task log", "has " + std::to_string(log.size()) + " tasks, the scenario " +
                                      std::to_string(m.scenario.tasks.size()));
   }

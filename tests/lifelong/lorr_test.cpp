@@ -88,6 +88,19 @@ TEST(LorrProblems, EverySharedProblemLoads) {
   EXPECT_EQ(problems, 10);
 }
 
+// The 2024 main round's WAREHOUSE problem ships in scenarios/lorr (the benchmark's).
+TEST(LorrProblems, ShippedWarehouseProblemLoads) {
+  const Scenario s =
+      loadScenario(testing::scenarioDir() / "lorr" / "warehouse-large-10000" / "WAREHOUSE.json");
+  EXPECT_EQ(s.map.width(), 500);
+  EXPECT_EQ(s.map.height(), 140);
+  EXPECT_EQ(s.agents.size(), 10000u);
+  EXPECT_EQ(s.tasks.size(), 100000u);
+  ASSERT_TRUE(s.lorr);
+  EXPECT_EQ(s.lorr->revealCount(10000), 15000);
+  EXPECT_EQ(s.agents[0].start, cellOfLocation(s.map, 54427));
+}
+
 TEST(LorrProblems, CellsAreRowTimesWidthPlusColAndTasksKeepTheirErrands) {
   const Scenario s = loadScenario(lorrData() / "small.json");
   ASSERT_EQ(s.map.width(), 12);
@@ -325,11 +338,16 @@ TEST(LorrOutput, MatchesPlanVizSchemaFieldByField) {
     std::stringstream actions(j["actualPaths"][i].as<std::string>());
     int t = 0;
     for (std::string a; std::getline(actions, a, ',');) {
-      if (a == "U") ++row;
-      else if (a == "D") --row;
-      else if (a == "L") --col;
-      else if (a == "R") ++col;
-      else EXPECT_EQ(a, "W");
+      if (a == "U")
+        ++row;
+      else if (a == "D")
+        --row;
+      else if (a == "L")
+        --col;
+      else if (a == "R")
+        ++col;
+      else
+        EXPECT_EQ(a, "W");
       ++t;
       EXPECT_EQ(centerOf({col, row}), plan.schedule[i].trajectory.positionAt(t)) << i << " " << t;
     }

@@ -7,7 +7,8 @@
 namespace wfsim::cli {
 
 void addInputOptions(CLI::App* sub, InputOptions& o, bool withPlan) {
-  sub->add_option("scenario", o.scenario, "Scenario YAML or MovingAI .scen")->required();
+  sub->add_option("scenario", o.scenario, "Scenario YAML, LoRR problem .json or MovingAI .scen")
+      ->required();
   if (withPlan) sub->add_option("plan", o.plan, "Plan YAML")->required();
   sub->add_option("--agents", o.agents,
                   withPlan ? "The scenario's first N agents (default: as many as the plan records)"

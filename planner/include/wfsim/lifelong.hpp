@@ -22,7 +22,7 @@ namespace wfsim {
 
 struct LifelongOptions {
   std::string planner = "c-repair";  // c-repair | aa-repair | c-sipp | aa-sipp | pibt
-  std::string scheduler = "greedy";  // PIBT: greedy (nearest first errand) | lorr (LoRR 2024)
+  std::string scheduler = "greedy";  // PIBT: greedy (the nearest first errand)
   double horizon = kInfinity;        // Token Passing: no task is assigned after this time
   long long steps = 0;               // stop at time steps x step (0: run until every task is done)
   double timeLimit = kInfinity;      // CPU seconds of planning for the whole run

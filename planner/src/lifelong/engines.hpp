@@ -13,6 +13,14 @@ LifelongRun runTokenPassing(const Scenario& scenario, const LifelongOptions& opt
 // Lifelong PIBT (the caller has checked the robots move in unit steps).
 LifelongRun runPibt(const Scenario& scenario, const LifelongOptions& options);
 
+// The record of LoRR task `id`, revealed at t: the tasks file's lines in order, again and again.
+inline TaskRecord revealedTask(const Scenario& s, std::size_t id, double t) {
+  TaskRecord r;
+  r.task = static_cast<int>(id % s.tasks.size());
+  r.released = t;
+  return r;
+}
+
 // CPU seconds of this thread: planning time unaffected by other processes taking the machine's
 // cores (wall time is the run's total).
 double threadSeconds();

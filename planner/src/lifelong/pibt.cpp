@@ -121,6 +121,10 @@ class LifelongPibt {
     for (double x : stepSeconds_) planning += x;
     out.metrics.stepMean = t_ > 0 ? planning / static_cast<double>(t_) : 0.0;
     out.metrics.stepMax = stepMax_;
+    // PIBT plans every robot each step, not a task at a time: its time per task is the whole
+    // planning time over the tasks finished.
+    out.metrics.planMean =
+        out.metrics.delivered > 0 ? planning / static_cast<double>(out.metrics.delivered) : 0.0;
     for (const Agent& a : s_.agents) out.radius = std::max(out.radius, a.radius);
     out.complete = out.message.empty();
     out.stepSeconds = std::move(stepSeconds_);
@@ -141,6 +145,7 @@ class LifelongPibt {
     plan.stats.set("service_time_mean", m.serviceMean);
     plan.stats.set("service_time_p95", m.serviceP95);
     plan.stats.set("task_makespan", m.makespan);
+    plan.stats.set("plan_time_per_task_mean", m.planMean);
     plan.stats.set("plan_time_total", m.planTotal);
     plan.stats.set("planning_time_per_step_mean", m.stepMean);
     plan.stats.set("planning_time_per_step_max", m.stepMax);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "engines.hpp"
 #include "wfsim/errors.hpp"
 
 namespace wfsim::lifelong {
@@ -41,9 +42,7 @@ Scheduler::Scheduler(const Scenario& scenario, const discrete::GridGraph& graph,
 
 void Scheduler::reveal(double t) {
   const int id = static_cast<int>(log_.size());
-  log_.push_back({});
-  log_.back().task = id % static_cast<int>(s_.tasks.size());
-  log_.back().released = t;
+  log_.push_back(revealedTask(s_, log_.size(), t));
   wait(id);
 }
 

@@ -288,9 +288,7 @@ class TokenPassing {
   // The next LoRR task, revealed at time t: the tasks file's lines in order, again and again.
   void reveal(double t) {
     const int id = static_cast<int>(log_.size());
-    log_.push_back({});
-    log_.back().task = id % static_cast<int>(s_.tasks.size());
-    log_.back().released = t;
+    log_.push_back(revealedTask(s_, log_.size(), t));
     releases_.push({t, id});
   }
 
