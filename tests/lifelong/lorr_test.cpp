@@ -288,6 +288,29 @@ TEST(LifelongPibt, FinishesEveryTaskOfAGeneratedScenarioWithoutAHorizon) {
   }
 }
 
+// Robot a stands in a dead end, its errand outside; robot b stands at the dead end's mouth, its
+// errand in the dead end. Should b come first, PIBT alone holds both forever (a cannot step
+// aside); with the swap b backs off and a comes out. Every seed orders them one way or the other.
+TEST(LifelongPibt, RobotsBlockingEachOtherInADeadEndPass) {
+  Scenario s;
+  s.map = GridMap(5, 3);
+  for (int x : {0, 1, 3, 4}) s.map.setBlocked({x, 0}, true);
+  for (int x = 0; x < 5; ++x) s.map.setBlocked({x, 2}, true);
+  s.lifelong = true;
+  s.agents = {{"a", {2, 0}, {2, 0}}, {"b", {2, 1}, {2, 1}}};
+  s.parking = {{2, 0}, {2, 1}};
+  s.tasks = {{"out", 0.0, {{0, 1}}}, {"in", 0.0, {{2, 0}}}};
+  for (std::uint64_t seed = 0; seed < 8; ++seed) {
+    LifelongOptions o;
+    o.planner = "pibt";
+    o.steps = 20;
+    o.seed = seed;
+    const LifelongRun run = runLifelong(s, o);
+    EXPECT_EQ(run.metrics.delivered, 2) << "seed " << seed;
+    EXPECT_LE(testing::sampledCheck(s, run.plan, 0.05).worstDepth, 1e-6);
+  }
+}
+
 TEST(LifelongPibt, RefusesRobotsTooWideForUnitSteps) {
   Scenario s = loadScenario(lorrData() / "small.json");
   s.agents[2].radius = 0.4;

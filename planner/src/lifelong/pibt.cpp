@@ -66,10 +66,16 @@ class LifelongPibt {
     }
     order_.resize(robots_.size());
     nextOf_.assign(robots_.size(), kNone);
+    candidates_.resize(robots_.size());
   }
 
   LifelongRun run() {
     LifelongRun out;
+    // Preprocessing, as LoRR allows before its clock starts: the distance tables of the first
+    // errands of the tasks revealed at the start (where the first step sends the robots).
+    const double preBegin = threadSeconds();
+    for (int cell : scheduler_.waitingCells()) distances_.peek(cell);
+    const double preprocessing = threadSeconds() - preBegin;
     const double begin = threadSeconds();
     const long long cap = o_.steps > 0 ? o_.steps : kNoProgressSteps;
     long long lastProgress = 0;
@@ -151,11 +157,14 @@ class LifelongPibt {
     plan.stats.set("planning_time_per_step_max", m.stepMax);
     plan.stats.set("radius", out.radius);
     plan.stats.set("distance_tables_built", distances_.built());
+    plan.stats.set("preprocessing_time", preprocessing);
     if (!out.message.empty()) plan.stats.set("message", out.message);
     return out;
   }
 
  private:
+  static constexpr int kFar = 1 << 20;  // the distance of an unreachable cell
+
   // Without --steps a run ends when every task is done, or after this many steps without an
   // errand reached (a task no robot can reach).
   static constexpr long long kNoProgressSteps = 100'000;
@@ -171,12 +180,14 @@ class LifelongPibt {
     return s_.map.index(taskOf(s_, r).errands[r.reached.size()]);
   }
 
+  // A robot with a task heads for its next errand by its goal's distance table; a free one
+  // rests where it is (its goal its cell, one step from each neighbour: no table).
   void setGoal(int i, int goal, long long step) {
     Robot& r = robots_[i];
-    if (r.goal == goal) return;
-    if (r.goal != kNone) distances_.release(r.goal);
+    if (r.goal == goal && (r.distances != nullptr) == (r.task != kNone)) return;
+    if (r.distances) distances_.release(r.goal);
     r.goal = goal;
-    r.distances = distances_.hold(goal);
+    r.distances = r.task != kNone ? distances_.hold(goal) : nullptr;
     r.goalSince = step;
   }
 
@@ -197,6 +208,7 @@ class LifelongPibt {
     for (std::size_t i = 0; i < robots_.size(); ++i) {
       order_[i] = static_cast<int>(i);
       now_[robots_[i].state.cell] = static_cast<int>(i);
+      if (robots_[i].task == kNone) robots_[i].goal = robots_[i].state.cell;
     }
     // Highest priority first: the longest on its way to the current goal; robots without a task
     // last; ties by the fixed random order.
@@ -211,21 +223,32 @@ class LifelongPibt {
     }
   }
 
+  // Steps from `cell` to robot i's goal (a free robot's goal is where it rests).
+  int distance(int i, int cell) const {
+    const Robot& r = robots_[i];
+    if (!r.distances) return cell == r.goal ? 0 : 1;
+    const int d = distances_.at(r.distances, cell);
+    return d < 0 ? kFar : d;
+  }
+
   bool plan(int i) {
     const Robot& r = robots_[i];
     const int v = r.state.cell;
-    std::array<int, 5> c;
+    std::array<int, 5>& c = candidates_[i];
     const int count = successors(i, c);
     // By distance to the goal, ties at random; insertion sort of at most five.
     double key[5];
     for (int k = 0; k < count; ++k) {
-      const int d = distances_.at(r.distances, c[k]);
-      key[k] = (d < 0 ? 1e9 : d) + rng_.uniform();
+      key[k] = distance(i, c[k]) + rng_.uniform();
       for (int q = k; q > 0 && key[q] < key[q - 1]; --q) {
         std::swap(key[q], key[q - 1]);
         std::swap(c[q], c[q - 1]);
       }
     }
+    // A partner to pull along (the swap of lacam3's PIBT): the robot takes its worst cell
+    // first, making room, and the partner follows into its cell.
+    const int partner = swapPartner(i);
+    if (partner != kNone) std::reverse(c.begin(), c.begin() + count);
     for (int k = 0; k < count; ++k) {
       const int u = c[k];
       if (next_[u] != kNone) continue;
@@ -234,10 +257,94 @@ class LifelongPibt {
       next_[u] = i;
       nextOf_[i] = u;
       if (j != kNone && j != i && nextOf_[j] == kNone && !plan(j)) continue;
+      if (k == 0 && partner != kNone && nextOf_[partner] == kNone && next_[v] == kNone) {
+        next_[v] = partner;
+        nextOf_[partner] = v;
+      }
       return true;
     }
     next_[v] = i;
     nextOf_[i] = v;
+    return false;
+  }
+
+  // The swap operation (Okumura, lacam3, 2024; the rule of lacam::Pibt, here with the lifelong
+  // goals and distance tables): two robots that block each other in a corridor or a dead end,
+  // where PIBT alone would hold them forever, pass by the pusher backing off and pulling.
+  int degree(int v) const {
+    int n = 0;
+    for (int k = 0; k < 4; ++k) n += graph_.next(v, k) >= 0 ? 1 : 0;
+    return n;
+  }
+
+  // The one neighbour of `v` other than `from` and dead ends held by robots at their goals, or
+  // kNone; `count` the number of such neighbours.
+  int onlyWayOn(int v, int from, int& count) const {
+    count = degree(v);
+    int way = kNone;
+    for (int k = 0; k < 4; ++k) {
+      const int u = graph_.next(v, k);
+      if (u < 0) continue;
+      const int j = now_[u];
+      if (u == from || (degree(u) == 1 && j != kNone && robots_[j].goal == u)) {
+        --count;
+      } else {
+        way = u;
+      }
+    }
+    return way;
+  }
+
+  int swapPartner(int i) const {
+    const int vi = robots_[i].state.cell;
+    const int best = candidates_[i][0];
+    const int j = now_[best];
+    if (j != kNone && j != i && nextOf_[j] == kNone &&
+        swapRequired(i, j, vi, robots_[j].state.cell) && swapPossible(robots_[j].state.cell, vi)) {
+      return j;
+    }
+    // The clearing case: a neighbour behind must let i through first.
+    if (best != vi) {
+      for (int k = 0; k < 4; ++k) {
+        const int u = graph_.next(vi, k);
+        if (u < 0) continue;
+        const int q = now_[u];
+        if (q != kNone && best != robots_[q].state.cell && swapRequired(q, i, vi, best) &&
+            swapPossible(best, vi)) {
+          return q;
+        }
+      }
+    }
+    return kNone;
+  }
+
+  // True when the pusher, heading for its goal through the puller's cell, meets the puller in a
+  // corridor too narrow to pass, and swapping them helps both.
+  bool swapRequired(int pusher, int puller, int vPusher, int vPuller) const {
+    while (distance(pusher, vPuller) < distance(pusher, vPusher)) {
+      int count = 0;
+      const int way = onlyWayOn(vPuller, vPusher, count);
+      if (count >= 2) return false;  // room to pass at vPuller
+      if (count <= 0) break;
+      vPusher = vPuller;
+      vPuller = way;
+    }
+    return distance(puller, vPusher) < distance(puller, vPuller) &&
+           (distance(pusher, vPusher) == 0 ||
+            distance(pusher, vPuller) < distance(pusher, vPusher));
+  }
+
+  // True when pulling along the corridor from vPuller away from vPusher reaches a cell with room.
+  bool swapPossible(int vPusher, int vPuller) const {
+    const int origin = vPusher;
+    while (vPuller != origin) {
+      int count = 0;
+      const int way = onlyWayOn(vPuller, vPusher, count);
+      if (count >= 2) return true;
+      if (count <= 0) return false;
+      vPusher = vPuller;
+      vPuller = way;
+    }
     return false;
   }
 
@@ -299,6 +406,7 @@ class LifelongPibt {
   std::vector<int> now_;     // cell -> robot there, kNone
   std::vector<int> next_;    // cell -> robot going there this step, kNone
   std::vector<int> nextOf_;  // robot -> its next cell, kNone before it is decided
+  std::vector<std::array<int, 5>> candidates_;  // robot -> its cells to go to, best first
   Plan plan_;
 };
 

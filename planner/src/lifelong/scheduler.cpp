@@ -130,6 +130,14 @@ bool Scheduler::reach(int id, double t) {
   return true;
 }
 
+std::vector<int> Scheduler::waitingCells() const {
+  std::vector<int> cells;
+  for (std::size_t c = 0; c < waitingAt_.size(); ++c) {
+    if (!waitingAt_[c].empty()) cells.push_back(static_cast<int>(c));
+  }
+  return cells;
+}
+
 bool Scheduler::allDone() const {
   if (s_.lorr) return false;
   return finished_ == static_cast<long long>(s_.tasks.size());

@@ -33,6 +33,8 @@ class Scheduler {
   const TaskRecord& record(int id) const { return log_[static_cast<std::size_t>(id)]; }
   // Every task of a scenario without endless tasks finished.
   bool allDone() const;
+  // The cells of the waiting tasks' first errands.
+  std::vector<int> waitingCells() const;
   std::vector<TaskRecord> takeLog() { return std::move(log_); }
 
  private:
