@@ -10,6 +10,7 @@
 // actions to successors(), and the rest stays as it is.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "discrete/grid_graph.hpp"
@@ -245,8 +246,8 @@ class LifelongPibt {
         std::swap(c[q], c[q - 1]);
       }
     }
-    // A partner to pull along (the swap of lacam3's PIBT): the robot takes its worst cell
-    // first, making room, and the partner follows into its cell.
+    // A partner to pull out of a dead end: the robot takes its worst cell first, making room,
+    // and the partner follows into its cell.
     const int partner = swapPartner(i);
     if (partner != kNone) std::reverse(c.begin(), c.begin() + count);
     for (int k = 0; k < count; ++k) {
@@ -268,9 +269,11 @@ class LifelongPibt {
     return false;
   }
 
-  // The swap operation (Okumura, lacam3, 2024; the rule of lacam::Pibt, here with the lifelong
-  // goals and distance tables): two robots that block each other in a corridor or a dead end,
-  // where PIBT alone would hold them forever, pass by the pusher backing off and pulling.
+  // The swap operation of lacam3's PIBT (Okumura 2024), kept to dead ends: a robot whose best
+  // cell is a dead end held by a robot that wants out, through the first robot's cell, backs off
+  // and pulls it out (PIBT alone would hold both forever). lacam::Pibt's wider rule, for corridors
+  // too, made lifelong runs on warehouse-20-40-10-2-1's one-cell aisles swap back and forth for
+  // good; there plain PIBT pushes the robot ahead along the aisle.
   int degree(int v) const {
     int n = 0;
     for (int k = 0; k < 4; ++k) n += graph_.next(v, k) >= 0 ? 1 : 0;
@@ -299,39 +302,11 @@ class LifelongPibt {
     const int vi = robots_[i].state.cell;
     const int best = candidates_[i][0];
     const int j = now_[best];
-    if (j != kNone && j != i && nextOf_[j] == kNone &&
-        swapRequired(i, j, vi, robots_[j].state.cell) && swapPossible(robots_[j].state.cell, vi)) {
+    if (j != kNone && j != i && nextOf_[j] == kNone && degree(best) == 1 &&
+        distance(j, vi) < distance(j, best) && swapPossible(best, vi)) {
       return j;
     }
-    // The clearing case: a neighbour behind must let i through first.
-    if (best != vi) {
-      for (int k = 0; k < 4; ++k) {
-        const int u = graph_.next(vi, k);
-        if (u < 0) continue;
-        const int q = now_[u];
-        if (q != kNone && best != robots_[q].state.cell && swapRequired(q, i, vi, best) &&
-            swapPossible(best, vi)) {
-          return q;
-        }
-      }
-    }
     return kNone;
-  }
-
-  // True when the pusher, heading for its goal through the puller's cell, meets the puller in a
-  // corridor too narrow to pass, and swapping them helps both.
-  bool swapRequired(int pusher, int puller, int vPusher, int vPuller) const {
-    while (distance(pusher, vPuller) < distance(pusher, vPusher)) {
-      int count = 0;
-      const int way = onlyWayOn(vPuller, vPusher, count);
-      if (count >= 2) return false;  // room to pass at vPuller
-      if (count <= 0) break;
-      vPusher = vPuller;
-      vPuller = way;
-    }
-    return distance(puller, vPusher) < distance(puller, vPuller) &&
-           (distance(pusher, vPusher) == 0 ||
-            distance(pusher, vPuller) < distance(pusher, vPusher));
   }
 
   // True when pulling along the corridor from vPuller away from vPusher reaches a cell with room.
