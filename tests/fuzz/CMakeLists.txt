@@ -24,6 +24,8 @@ add_library(fuzz_readers STATIC
   ${root}/planner/src/model/grid_map.cpp
   ${root}/planner/src/io/input_file.cpp
   ${root}/planner/src/io/scenario.cpp
+  ${root}/planner/src/io/lorr.cpp
+  ${root}/planner/src/io/unit_steps.cpp
   ${root}/planner/src/io/plan.cpp
   ${root}/planner/src/io/schedule_lines.cpp
   ${root}/planner/src/io/sim_result.cpp
@@ -36,7 +38,7 @@ target_link_libraries(fuzz_readers PUBLIC Eigen3::Eigen yaml-cpp)
 target_compile_options(fuzz_readers PUBLIC ${sanitize} -fsanitize=fuzzer-no-link -O1 -gline-tables-only)
 target_link_options(fuzz_readers PUBLIC ${sanitize})
 
-foreach(target map scen scenario_yaml plan_yaml sim_result)
+foreach(target map scen scenario_yaml plan_yaml sim_result lorr_tasks)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE fuzz_readers)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

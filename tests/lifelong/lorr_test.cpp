@@ -311,6 +311,28 @@ TEST(LifelongPibt, RobotsBlockingEachOtherInADeadEndPass) {
   }
 }
 
+// greedy takes the task whose first errand is nearest; lorr (the start kit's default rule) the
+// one finished soonest, first errand and the errands after it together.
+TEST(LifelongPibt, SchedulersGreedyAndLorrChooseAsTheySay) {
+  Scenario s;
+  s.map = GridMap(30, 1);
+  s.lifelong = true;
+  s.agents = {{"r", {10, 0}, {10, 0}}};
+  s.parking = {{10, 0}};
+  s.tasks = {{"near-long", 0.0, {{11, 0}, {29, 0}}}, {"far-short", 0.0, {{15, 0}, {16, 0}}}};
+  for (const char* rule : {"greedy", "lorr"}) {
+    LifelongOptions o;
+    o.planner = "pibt";
+    o.scheduler = rule;
+    o.steps = 2;
+    const LifelongRun run = runLifelong(s, o);
+    const int taken = std::string(rule) == "greedy" ? 0 : 1;
+    EXPECT_EQ(run.log[taken].robot, 0) << rule;
+    EXPECT_EQ(run.log[taken].assigned, 0.0) << rule;
+    EXPECT_EQ(run.log[1 - taken].robot, -1) << rule;
+  }
+}
+
 TEST(LifelongPibt, RefusesRobotsTooWideForUnitSteps) {
   Scenario s = loadScenario(lorrData() / "small.json");
   s.agents[2].radius = 0.4;
@@ -419,6 +441,59 @@ TEST(LorrOutput, MatchesPlanVizSchemaFieldByField) {
   }
   EXPECT_EQ(j["plannerTimes"].size(), 50u);
   EXPECT_EQ(j["errors"].size(), 0u);
+}
+
+// A LoRR problem through the commands: lifelong writes the compact run file, which validate,
+// render and view read with the problem; the time limit stops a run with exit 4.
+TEST(LifelongCli, LorrRunIsReadBackByValidateRenderAndView) {
+  TempDir dir;
+  const std::string problem = (lorrData() / "small.json").string();
+  const std::string run = (dir / "run.yaml").string();
+  const auto l = runWfsim("lifelong " + problem + " --algo pibt --steps 40 -o " + run);
+  ASSERT_EQ(l.exitCode, 0) << l.out;
+  EXPECT_NE(l.out.find("40 steps, tasks_finished "), std::string::npos) << l.out;
+  std::ifstream in(run);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find(": \"steps of 1 from "), std::string::npos);
+  const auto v = runWfsim("validate " + problem + " " + run);
+  EXPECT_EQ(v.exitCode, 0) << v.out;
+  EXPECT_NE(v.out.find("valid: 6 agents, 0 errors, 0 conflicts"), std::string::npos) << v.out;
+  const auto r = runWfsim("render " + problem + " " + run + " --at 12 --size 240x160 -o " +
+                          (dir / "still.png").string());
+  EXPECT_EQ(r.exitCode, 0) << r.out;
+  const auto w = runWfsim("view " + problem + " " + run + " -o " + (dir / "run.html").string());
+  EXPECT_EQ(w.exitCode, 0) << w.out;
+  const auto t = runWfsim("lifelong " + problem + " --algo pibt --steps 1000000 --time-limit " +
+                          "0.05 -o " + (dir / "cut.yaml").string());
+  EXPECT_EQ(t.exitCode, 4) << t.out;
+  EXPECT_NE(t.out.find("the time limit of 0.05"), std::string::npos) << t.out;
+}
+
+// Token Passing within a horizon: the run stops at time N, its plan valid, every logged time by N.
+TEST(LifelongCli, TokenPassingStopsAtTheHorizon) {
+  const GridMap map = loadMovingAiMap(testing::scenarioDir() / "ma-warehouse-35x21.map");
+  const Scenario s = generateLifelong(map, "ma-warehouse-35x21.map", 10, 20, 200, 2.0, 5);
+  for (const char* planner : {"c-repair", "c-sipp"}) {
+    LifelongOptions o;
+    o.planner = planner;
+    o.steps = 120;
+    const LifelongRun run = runLifelong(s, o);
+    ASSERT_TRUE(run.complete) << run.message;
+    EXPECT_GT(run.metrics.delivered, 5) << planner;
+    EXPECT_LT(run.metrics.delivered, 200) << planner;
+    long long finishedCount = 0;
+    for (const TaskRecord& r : run.log) {
+      for (double t : r.reached) EXPECT_LE(t, 120.0) << planner;
+      if (r.robot >= 0) {
+        EXPECT_LE(r.assigned, 120.0) << planner;
+      }
+      finishedCount += finished(s, r) ? 1 : 0;
+    }
+    EXPECT_EQ(finishedCount, run.metrics.delivered);
+    for (const AgentPlan& a : run.plan.schedule) EXPECT_LE(a.trajectory.endTime(), 120.0);
+    EXPECT_TRUE(validatePlan(s, run.plan).valid()) << planner;
+  }
 }
 
 TEST(LifelongMaps, Pibt2AndKivaMapsGiveTheirEndpoints) {

@@ -51,8 +51,10 @@ void addLifelongCommand(CLI::App& app, Registry& registry) {
                   "Stop at time N (N time steps); the count is the tasks finished by then "
                   "(default: run until every task is finished)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--scheduler", opt->run.scheduler,
-                  "pibt: which free robot takes which task (greedy: the nearest first errand)")
+  sub->add_option(
+         "--scheduler", opt->run.scheduler,
+         "pibt: which free robot takes which task (greedy: the nearest first errand; lorr: "
+         "the task finished soonest, the LoRR 2024 start kit's rule)")
       ->check(CLI::IsMember(lifelongSchedulerNames()))
       ->capture_default_str();
   sub->add_option("--seed", opt->run.seed, "pibt: seed of the tie-breaking")->capture_default_str();

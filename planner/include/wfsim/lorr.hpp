@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "wfsim/scenario.hpp"
 
@@ -21,6 +22,11 @@ Scenario loadLorrProblem(const std::filesystem::path& path);
 
 // The same for a problem JSON given as text; the files it names are taken relative to `path`.
 Scenario parseLorrProblem(const std::string& jsonText, const std::filesystem::path& path);
+
+// The tasks of a LoRR tasks file's text (`file` names it in messages), their locations checked
+// against the map.
+std::vector<Task> parseLorrTasks(const std::string& text, const std::string& file,
+                                 const GridMap& map);
 
 // A LoRR location (row * width + col) from a cell, and back.
 inline long long lorrLocation(const GridMap& map, Cell c) {

@@ -56,14 +56,9 @@ bool parseIntegers(std::string_view text, std::vector<long long>& out) {
   }
 }
 
-ListFile readListFile(const std::filesystem::path& path, const std::string& what) {
+ListFile parseListFile(const std::string& text, const std::string& file, const std::string& what) {
   ListFile list;
-  list.file = path.string();
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) {
-    throw InputError(list.file, "cannot open the " + what + " file");
-  }
-  const std::string text = readRegularFile(path, kMaxListBytes);
+  list.file = file;
   std::vector<long long> values;
   int lineNo = 0, blankAt = 0;
   bool haveCount = false;
@@ -122,6 +117,14 @@ ListFile readListFile(const std::filesystem::path& path, const std::string& what
   return list;
 }
 
+ListFile readListFile(const std::filesystem::path& path, const std::string& what) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw InputError(path.string(), "cannot open the " + what + " file");
+  }
+  return parseListFile(readRegularFile(path, kMaxListBytes), path.string(), what);
+}
+
 // The cell of a LoRR location, checked against the map.
 Cell cellOf(const GridMap& map, long long location, const std::string& where) {
   const long long cells = static_cast<long long>(map.width()) * map.height();
@@ -175,6 +178,22 @@ LorrDelays parseDelays(const std::string& file, const YAML::Node& node) {
 }
 
 }  // namespace
+
+std::vector<Task> parseLorrTasks(const std::string& text, const std::string& file,
+                                 const GridMap& map) {
+  const ListFile tasks = parseListFile(text, file, "tasks");
+  if (tasks.items.empty()) throw InputError(tasks.file, "holds no tasks");
+  std::vector<Task> out;
+  out.reserve(tasks.items.size());
+  for (std::size_t k = 0; k < tasks.items.size(); ++k) {
+    const std::string here = at(tasks.file, tasks.lines[k]);
+    Task t;
+    t.name = "task" + std::to_string(k);
+    for (long long location : tasks.items[k]) t.errands.push_back(cellOf(map, location, here));
+    out.push_back(std::move(t));
+  }
+  return out;
+}
 
 int LorrSettings::revealCount(int teamSize) const {
   if (edition == 2023) return teamSize;
@@ -276,16 +295,12 @@ Scenario parseLorrProblem(const std::string& jsonText, const std::filesystem::pa
     s.parking.push_back(a.start);
   }
 
-  const ListFile tasks = readListFile(dir / lorr.taskFile, "tasks");
-  if (tasks.items.empty()) throw InputError(tasks.file, "holds no tasks");
-  s.tasks.reserve(tasks.items.size());
-  for (std::size_t k = 0; k < tasks.items.size(); ++k) {
-    const std::string here = at(tasks.file, tasks.lines[k]);
-    Task t;
-    t.name = "task" + std::to_string(k);
-    for (long long location : tasks.items[k]) t.errands.push_back(cellOf(s.map, location, here));
-    s.tasks.push_back(std::move(t));
+  std::error_code ec;
+  const std::filesystem::path taskPath = dir / lorr.taskFile;
+  if (!std::filesystem::exists(taskPath, ec)) {
+    throw InputError(taskPath.string(), "cannot open the tasks file");
   }
+  s.tasks = parseLorrTasks(readRegularFile(taskPath, kMaxListBytes), taskPath.string(), s.map);
   s.lorr = std::move(lorr);
   checkScenario(s, file);
   return s;

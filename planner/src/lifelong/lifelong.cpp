@@ -45,7 +45,7 @@ std::vector<std::string> lifelongPlannerNames() {
 }
 
 std::vector<std::string> lifelongSchedulerNames() {
-  return {"greedy"};
+  return {"greedy", "lorr"};
 }
 
 LifelongRun runLifelong(const Scenario& scenario, const LifelongOptions& options) {

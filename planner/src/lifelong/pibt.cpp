@@ -72,10 +72,10 @@ class LifelongPibt {
 
   LifelongRun run() {
     LifelongRun out;
-    // Preprocessing, as LoRR allows before its clock starts: the distance tables of the first
-    // errands of the tasks revealed at the start (where the first step sends the robots).
+    // Preprocessing, as LoRR allows before its clock starts: the distance tables of the tasks
+    // revealed at the start (where the first step sends the robots).
     const double preBegin = threadSeconds();
-    for (int cell : scheduler_.waitingCells()) distances_.peek(cell);
+    scheduler_.preprocess();
     const double preprocessing = threadSeconds() - preBegin;
     const double begin = threadSeconds();
     const long long cap = o_.steps > 0 ? o_.steps : kNoProgressSteps;

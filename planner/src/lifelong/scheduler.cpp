@@ -8,16 +8,26 @@
 
 namespace wfsim::lifelong {
 
+namespace {
+
+// The lorr rule's cells searched in one step, all robots together.
+constexpr long long kLorrVisits = 5'000'000;
+
+}  // namespace
+
 Scheduler::Scheduler(const Scenario& scenario, const discrete::GridGraph& graph,
-                     GoalDistances& /*distances*/, const std::string& rule)
+                     GoalDistances& distances, const std::string& rule)
     : s_(scenario),
       graph_(graph),
+      distances_(distances),
       rule_(rule),
+      lorrRule_(rule == "lorr"),
       waitingAt_(graph.cells()),
       robotTasks_(scenario.agents.size(), 0),
-      stamp_(graph.cells(), 0) {
-  if (rule_ != "greedy") {
-    throw InputError("--scheduler", "unknown scheduler '" + rule_ + "' (greedy)");
+      stamp_(graph.cells(), 0),
+      depth_(graph.cells(), 0) {
+  if (rule_ != "greedy" && rule_ != "lorr") {
+    throw InputError("--scheduler", "unknown scheduler '" + rule_ + "' (greedy or lorr)");
   }
   if (s_.lorr && s_.lorr->edition == 2023 && !s_.lorr->taskAssignmentStrategy.empty()) {
     rule_ = "lorr-2023-" + s_.lorr->taskAssignmentStrategy;
@@ -48,6 +58,10 @@ void Scheduler::reveal(double t) {
 
 void Scheduler::wait(int id) {
   const Task& t = taskOf(s_, log_[id]);
+  if (lorrRule_) {
+    if (chain_.size() <= static_cast<std::size_t>(id)) chain_.resize(id + 1, -1);
+    chain_[id] = -1;  // found when first asked (in the scheduler's timed work)
+  }
   waitingAt_[static_cast<std::size_t>(s_.map.index(t.pickup()))].push_back(id);
   ++waiting_;
 }
@@ -80,11 +94,56 @@ int Scheduler::nearestWaiting(int cell) {
   return -1;
 }
 
+int Scheduler::chainOf(int id) {
+  if (chain_[id] >= 0) return chain_[id];
+  const Task& t = taskOf(s_, log_[id]);
+  int steps = 0;
+  for (std::size_t k = 1; k < t.errands.size(); ++k) {
+    const int d =
+        distances_.at(distances_.peek(s_.map.index(t.errands[k])), s_.map.index(t.errands[k - 1]));
+    steps += d < 0 ? (1 << 20) : d;
+  }
+  return chain_[id] = steps;
+}
+
+int Scheduler::soonestFinished(int cell, long long& visits) {
+  if (++run_ == 0) {
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    run_ = 1;
+  }
+  queue_.clear();
+  queue_.push_back(cell);
+  stamp_[cell] = run_;
+  depth_[cell] = 0;
+  int best = -1;
+  long long bestCost = 0;
+  for (std::size_t head = 0; head < queue_.size(); ++head) {
+    const int c = queue_[head];
+    // The errands after the first take no fewer than 0 steps: nothing farther can be sooner.
+    if (best >= 0 && depth_[c] >= bestCost) break;
+    ++visits;
+    for (int id : waitingAt_[c]) {
+      const long long cost = static_cast<long long>(depth_[c]) + chainOf(id);
+      if (best < 0 || cost < bestCost || (cost == bestCost && id < best))
+        best = id, bestCost = cost;
+    }
+    for (int k = 0; k < 4; ++k) {
+      const int n = graph_.next(c, k);
+      if (n < 0 || stamp_[n] == run_) continue;
+      stamp_[n] = run_;
+      depth_[n] = depth_[c] + 1;
+      queue_.push_back(n);
+    }
+  }
+  return best;
+}
+
 std::vector<std::pair<int, int>> Scheduler::assign(const std::vector<int>& freeRobots,
                                                    const std::vector<int>& cells, double now) {
   std::vector<std::pair<int, int>> out;
   const bool lorr2023 = s_.lorr && s_.lorr->edition == 2023;
   const long long m = static_cast<long long>(s_.tasks.size());
+  long long visits = 0;
   for (int robot : freeRobots) {
     int id = -1;
     if (lorr2023) {
@@ -106,11 +165,19 @@ std::vector<std::pair<int, int>> Scheduler::assign(const std::vector<int>& freeR
       log_.back().released = now;
     } else {
       if (waiting_ == 0) break;
-      const int cell = nearestWaiting(cells[robot]);
-      if (cell < 0) continue;
-      std::vector<int>& here = waitingAt_[cell];
-      id = here.front();
-      here.erase(here.begin());
+      if (lorrRule_) {
+        if (visits >= kLorrVisits) break;  // the rest wait for the next step
+        id = soonestFinished(cells[robot], visits);
+        if (id < 0) continue;
+        std::vector<int>& here = waitingAt_[s_.map.index(taskOf(s_, log_[id]).pickup())];
+        here.erase(std::find(here.begin(), here.end(), id));
+      } else {
+        const int cell = nearestWaiting(cells[robot]);
+        if (cell < 0) continue;
+        std::vector<int>& here = waitingAt_[cell];
+        id = here.front();
+        here.erase(here.begin());
+      }
       --waiting_;
     }
     TaskRecord& r = log_[id];
@@ -130,12 +197,14 @@ bool Scheduler::reach(int id, double t) {
   return true;
 }
 
-std::vector<int> Scheduler::waitingCells() const {
-  std::vector<int> cells;
+void Scheduler::preprocess() {
   for (std::size_t c = 0; c < waitingAt_.size(); ++c) {
-    if (!waitingAt_[c].empty()) cells.push_back(static_cast<int>(c));
+    if (waitingAt_[c].empty()) continue;
+    distances_.peek(static_cast<int>(c));
+    if (lorrRule_) {
+      for (int id : waitingAt_[c]) chainOf(id);
+    }
   }
-  return cells;
 }
 
 bool Scheduler::allDone() const {

@@ -3,7 +3,11 @@
 // The task side of a lifelong PIBT run: which tasks are released (by their release times) or
 // revealed (as LoRR reveals them), which robot each goes to, and the log of what happened.
 // Rules: greedy gives each free robot, in robot order, the waiting task whose first errand is
-// nearest to it (breadth-first from the robot, the lowest task id among the nearest). A 2023
+// nearest to it (breadth-first from the robot, the lowest task id among the nearest); lorr, the
+// rule of the LoRR 2024 start kit's default scheduler, the waiting task that it finishes soonest
+// (the steps to its first errand and on through its errands, the lowest id among equals), with
+// at most kLorrVisits cells searched a step (the others wait for the next, as the start kit's
+// rule stops at its time limit; counted in cells, not time, so that runs repeat). A 2023
 // LoRR problem assigns as its taskAssignmentStrategy says (roundrobin: robot i's k-th task is
 // line i + k x teamSize of the tasks file; greedy: the next line to the next free robot).
 
@@ -33,18 +37,25 @@ class Scheduler {
   const TaskRecord& record(int id) const { return log_[static_cast<std::size_t>(id)]; }
   // Every task of a scenario without endless tasks finished.
   bool allDone() const;
-  // The cells of the waiting tasks' first errands.
-  std::vector<int> waitingCells() const;
+  // Before the clock starts: the distance tables the first step needs (the waiting tasks' first
+  // errands and, for lorr, their errands' lengths).
+  void preprocess();
   std::vector<TaskRecord> takeLog() { return std::move(log_); }
 
  private:
   void reveal(double t);
   void wait(int id);
   int nearestWaiting(int cell);
+  // The lorr rule's task for a robot at `cell`, or -1; `visits` counts the cells searched.
+  int soonestFinished(int cell, long long& visits);
+  int chainOf(int id);
 
   const Scenario& s_;
   const discrete::GridGraph& graph_;
+  GoalDistances& distances_;
   std::string rule_;
+  bool lorrRule_ = false;
+  std::vector<int> chain_;  // by task id: the steps from its first errand through its last
   std::vector<TaskRecord> log_;
   std::size_t nextRelease_ = 0;  // scenario order by release time
   std::vector<int> releaseOrder_;
@@ -58,6 +69,7 @@ class Scheduler {
   std::vector<std::uint32_t> stamp_;
   std::uint32_t run_ = 0;
   std::vector<int> queue_;
+  std::vector<int> depth_;  // by cell: steps from the robot, valid where stamp_ is this run's
 };
 
 }  // namespace wfsim::lifelong
