@@ -74,24 +74,13 @@ void Scheduler::release(double now) {
 }
 
 int Scheduler::nearestWaiting(int cell) {
-  if (++run_ == 0) {
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    run_ = 1;
-  }
-  queue_.clear();
-  queue_.push_back(cell);
-  stamp_[cell] = run_;
-  for (std::size_t head = 0; head < queue_.size(); ++head) {
-    const int c = queue_[head];
-    if (!waitingAt_[c].empty()) return c;
-    for (int k = 0; k < 4; ++k) {
-      const int n = graph_.next(c, k);
-      if (n < 0 || stamp_[n] == run_) continue;
-      stamp_[n] = run_;
-      queue_.push_back(n);
-    }
-  }
-  return -1;
+  int found = -1;
+  searchFrom(cell, [&](int c, int) {
+    if (waitingAt_[c].empty()) return false;
+    found = c;
+    return true;
+  });
+  return found;
 }
 
 int Scheduler::chainOf(int id) {
@@ -107,34 +96,19 @@ int Scheduler::chainOf(int id) {
 }
 
 int Scheduler::soonestFinished(int cell, long long& visits) {
-  if (++run_ == 0) {
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    run_ = 1;
-  }
-  queue_.clear();
-  queue_.push_back(cell);
-  stamp_[cell] = run_;
-  depth_[cell] = 0;
   int best = -1;
   long long bestCost = 0;
-  for (std::size_t head = 0; head < queue_.size(); ++head) {
-    const int c = queue_[head];
+  searchFrom(cell, [&](int c, int depth) {
     // The errands after the first take no fewer than 0 steps: nothing farther can be sooner.
-    if (best >= 0 && depth_[c] >= bestCost) break;
+    if (best >= 0 && depth >= bestCost) return true;
     ++visits;
     for (int id : waitingAt_[c]) {
-      const long long cost = static_cast<long long>(depth_[c]) + chainOf(id);
+      const long long cost = static_cast<long long>(depth) + chainOf(id);
       if (best < 0 || cost < bestCost || (cost == bestCost && id < best))
         best = id, bestCost = cost;
     }
-    for (int k = 0; k < 4; ++k) {
-      const int n = graph_.next(c, k);
-      if (n < 0 || stamp_[n] == run_) continue;
-      stamp_[n] = run_;
-      depth_[n] = depth_[c] + 1;
-      queue_.push_back(n);
-    }
-  }
+    return false;
+  });
   return best;
 }
 

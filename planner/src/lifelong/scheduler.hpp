@@ -11,6 +11,7 @@
 // LoRR problem assigns as its taskAssignmentStrategy says (roundrobin: robot i's k-th task is
 // line i + k x teamSize of the tasks file; greedy: the next line to the next free robot).
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -49,6 +50,30 @@ class Scheduler {
   // The lorr rule's task for a robot at `cell`, or -1; `visits` counts the cells searched.
   int soonestFinished(int cell, long long& visits);
   int chainOf(int id);
+  // Breadth-first from `cell` over the free grid: visit(cell, steps) for each cell reached, in
+  // order of steps, until it returns true.
+  template <class Visit>
+  void searchFrom(int cell, Visit visit) {
+    if (++run_ == 0) {
+      std::fill(stamp_.begin(), stamp_.end(), 0);
+      run_ = 1;
+    }
+    queue_.clear();
+    queue_.push_back(cell);
+    stamp_[cell] = run_;
+    depth_[cell] = 0;
+    for (std::size_t head = 0; head < queue_.size(); ++head) {
+      const int c = queue_[head];
+      if (visit(c, depth_[c])) return;
+      for (int k = 0; k < 4; ++k) {
+        const int n = graph_.next(c, k);
+        if (n < 0 || stamp_[n] == run_) continue;
+        stamp_[n] = run_;
+        depth_[n] = depth_[c] + 1;
+        queue_.push_back(n);
+      }
+    }
+  }
 
   const Scenario& s_;
   const discrete::GridGraph& graph_;
