@@ -33,8 +33,11 @@ constexpr std::size_t kMaxLabelled = 1000;
 constexpr int kContactLines = 8;
 // The followed robot's window: this many cells across the shorter side, unless --zoom says.
 constexpr double kFollowCells = 14.0;
-// How far ahead (time units) the paths of a LoRR run's robots are drawn.
+// How far ahead (time units) the paths of a LoRR run's robots are drawn, and up to how many
+// robots: at 10,000 robots on a 500x140 map a frame's cells are 4 pixels wide and the lines were
+// a third of the frame's time.
 constexpr double kLorrPathAhead = 10.0;
+constexpr int kLorrPathRobots = 1000;
 
 Rgba withAlpha(Rgba c, double alpha) {
   c.a = static_cast<std::uint8_t>(std::lround(std::clamp(alpha, 0.0, 1.0) * 255.0));
@@ -381,8 +384,10 @@ struct FrameRenderer::Impl {
     shapes.clear();
     pathLines.clear();
     const double lineWidth = std::max(1.2, 0.07 * s);
-    const double pathAhead = scenario.lorr ? kLorrPathAhead : kInfinity;
-    for (int i = 0; i < n; ++i) {
+    const double pathAhead = !scenario.lorr         ? kInfinity
+                             : n <= kLorrPathRobots ? kLorrPathAhead
+                                                    : 0.0;
+    for (int i = 0; i < n && pathAhead > 0.0; ++i) {
       const auto& pts = trajectory(i).points;
       if (pts.empty() || t >= trajectory(i).arrivalTime()) continue;
       const bool followed = i == options.follow;

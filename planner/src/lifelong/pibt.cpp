@@ -2,6 +2,8 @@
 // one unit step on the 4-connected grid (or waits) toward its current errand. Robots are taken
 // by priority, the time since their goal last changed; a robot whose best cell is held by one
 // that has not moved yet lends it its priority, and when that one finds no cell, tries its next.
+// A robot whose best cell is a dead end held by one that wants out backs off and pulls it out
+// (swapPartner). Free robots rest where they are, the lowest priority of all.
 // The run follows LoRR's loop: the scheduler gives free robots tasks, the robots move, every
 // robot standing on its next errand reaches it (one errand per step), and each finished task
 // reveals the next one of the tasks file.
