@@ -1,5 +1,7 @@
 #include "lacam/pibt.hpp"
 
+#include "discrete/corridor.hpp"
+
 #include <algorithm>
 
 namespace wfsim::lacam {
@@ -126,19 +128,9 @@ bool Pibt::plan(int i, Rng& rng, Config& to) {
 }
 
 int Pibt::onlyWayOn(int v, int from, int& count) const {
-  count = degree_[v];
-  int way = kNone;
-  for (int d = 0; d < 4; ++d) {
-    const int u = graph_.next(v, d);
-    if (u < 0) continue;
-    const int j = now_[u];
-    if (u == from || (degree_[u] == 1 && j != kNone && goals_[j] == u)) {
-      --count;
-    } else {
-      way = u;
-    }
-  }
-  return way;
+  return discrete::onlyWayOn(
+      graph_, v, from, count, [&](int u) { return degree_[u]; },
+      [&](int u) { return now_[u] != kNone && goals_[now_[u]] == u; });
 }
 
 int Pibt::swapPartner(int i, const Config& to) const {
@@ -182,16 +174,8 @@ bool Pibt::swapRequired(int pusher, int puller, int vPusher, int vPuller) const 
 
 // True when pulling along the corridor from vPuller away from vPusher reaches a cell with room.
 bool Pibt::swapPossible(int vPusher, int vPuller) const {
-  const int origin = vPusher;
-  while (vPuller != origin) {
-    int count = 0;
-    const int way = onlyWayOn(vPuller, vPusher, count);
-    if (count >= 2) return true;
-    if (count <= 0) return false;
-    vPusher = vPuller;
-    vPuller = way;
-  }
-  return false;
+  return discrete::corridorOpens(
+      vPusher, vPuller, [&](int v, int from, int& count) { return onlyWayOn(v, from, count); });
 }
 
 }  // namespace wfsim::lacam

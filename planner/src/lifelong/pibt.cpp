@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 
+#include "discrete/corridor.hpp"
 #include "discrete/grid_graph.hpp"
 #include "engines.hpp"
 #include "goal_distances.hpp"
@@ -282,22 +283,10 @@ class LifelongPibt {
     return n;
   }
 
-  // The one neighbour of `v` other than `from` and dead ends held by robots at their goals, or
-  // kNone; `count` the number of such neighbours.
   int onlyWayOn(int v, int from, int& count) const {
-    count = degree(v);
-    int way = kNone;
-    for (int k = 0; k < 4; ++k) {
-      const int u = graph_.next(v, k);
-      if (u < 0) continue;
-      const int j = now_[u];
-      if (u == from || (degree(u) == 1 && j != kNone && robots_[j].goal == u)) {
-        --count;
-      } else {
-        way = u;
-      }
-    }
-    return way;
+    return discrete::onlyWayOn(
+        graph_, v, from, count, [&](int u) { return degree(u); },
+        [&](int u) { return now_[u] != kNone && robots_[now_[u]].goal == u; });
   }
 
   int swapPartner(int i) const {
@@ -311,18 +300,9 @@ class LifelongPibt {
     return kNone;
   }
 
-  // True when pulling along the corridor from vPuller away from vPusher reaches a cell with room.
   bool swapPossible(int vPusher, int vPuller) const {
-    const int origin = vPusher;
-    while (vPuller != origin) {
-      int count = 0;
-      const int way = onlyWayOn(vPuller, vPusher, count);
-      if (count >= 2) return true;
-      if (count <= 0) return false;
-      vPusher = vPuller;
-      vPuller = way;
-    }
-    return false;
+    return discrete::corridorOpens(
+        vPusher, vPuller, [&](int v, int from, int& count) { return onlyWayOn(v, from, count); });
   }
 
   // Every robot to its next cell; the trajectories grow by one step, straight runs and waits
