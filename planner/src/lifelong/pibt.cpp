@@ -240,10 +240,13 @@ class LifelongPibt {
     const int v = r.state.cell;
     std::array<int, 5>& c = candidates_[i];
     const int count = successors(i, c);
-    // By distance to the goal, ties at random; insertion sort of at most five.
+    // By distance to the goal; insertion sort of at most five.
     double key[5];
     for (int k = 0; k < count; ++k) {
-      key[k] = distance(i, c[k]) + rng_.uniform();
+      // Among cells as near, a free one first (pushing a robot aside costs it a step), then at
+      // random.
+      key[k] =
+          distance(i, c[k]) + (c[k] != v && now_[c[k]] != kNone ? 0.5 : 0.0) + 0.4 * rng_.uniform();
       for (int q = k; q > 0 && key[q] < key[q - 1]; --q) {
         std::swap(key[q], key[q - 1]);
         std::swap(c[q], c[q - 1]);
