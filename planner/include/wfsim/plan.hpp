@@ -65,6 +65,10 @@ void checkTimeRange(const Plan& plan);
 
 // Throws as checkTimeRange does rather than write a plan that does not read back.
 void writePlanYaml(std::ostream& out, const Plan& plan);
+// The same, every trajectory of unit steps of `unitStep` time units (when > 0) in the compact
+// form "steps of T from X,Y: R5 W3 D2 ..." (one move repeated N times a token), which the plan
+// readers take as well.
+void writePlanYaml(std::ostream& out, const Plan& plan, double unitStep);
 // Writes the plan to the output `path` (wfsim/output_file.hpp: a file is replaced whole, never left
 // half-written; a device, a FIFO or "-" is written straight through).
 void writePlanFile(const std::filesystem::path& path, const Plan& plan);
