@@ -51,6 +51,31 @@ long long frameCount(const Plan& plan, const RenderOptions& o) {
   return static_cast<long long>(steps) + 1;
 }
 
+double speedForLength(const Plan& plan, const RenderOptions& o, double videoSeconds) {
+  const double span = endOf(plan, o) - o.from;
+  if (!(span > 0.0) || !std::isfinite(span) || !(videoSeconds > 0.0)) return 1.0;
+  const double exact = span / videoSeconds;
+  if (exact <= 1.0) return 1.0;
+  const double unit = std::pow(10.0, std::floor(std::log10(exact)) - 1.0);
+  return std::max(1.0, std::round(exact / unit) * unit);
+}
+
+std::string durationText(double seconds) {
+  char text[64];
+  if (!(seconds < 60.0)) {
+    const long long whole = std::llround(seconds);
+    const long long h = whole / 3600, min = whole / 60 % 60, s = whole % 60;
+    if (h > 0) {
+      std::snprintf(text, sizeof text, "%lld h %lld min", h, min);
+    } else {
+      std::snprintf(text, sizeof text, "%lld min %lld s", min, s);
+    }
+  } else {
+    std::snprintf(text, sizeof text, "%.3g s", seconds);
+  }
+  return text;
+}
+
 void renderStill(const Scenario& scenario, const Plan& plan, const sim::SimResult* contacts,
                  double t, const RenderOptions& options, const std::filesystem::path& png) {
   if (!std::isfinite(t)) throw InputError("--at", "must be a finite time");

@@ -18,6 +18,7 @@
 #include "bench_spec.hpp"
 #include "bench_sweep.hpp"
 #include "commands.hpp"
+#include "flag_rules.hpp"
 #include "params.hpp"
 #include "sim_flags.hpp"
 #include "wfsim/errors.hpp"
@@ -150,10 +151,10 @@ void replaceRecord(const fs::path& file, const std::string& record, std::uintmax
 int runLifelongBench(BenchOptions opt, const CLI::App& sub) {
   if (opt.output.empty() && !opt.list) throw InputError("bench", "-o RESULTS.csv is required");
   if (opt.jobs != 1) throw InputError("--jobs", "bench --lifelong runs one run at a time");
-  for (const char* flag : {"--shard", "--param", "--layout", "--time-limit", "--execution",
-                           "--stalls", "--mode", "--max-accel", "--max-speed"}) {
-    if (sub.count(flag) > 0) throw InputError(flag, "is not an option of bench --lifelong");
-  }
+  refuseGiven(sub,
+              {"--shard", "--param", "--layout", "--time-limit", "--execution", "--stalls",
+               "--mode", "--max-accel", "--max-speed"},
+              "is not an option of bench --lifelong");
   if (opt.tasks < 1) throw InputError("--tasks", "must be positive");
   if (opt.parking < 0) throw InputError("--parking", "must not be negative");
   if (sub.count("--maps") == 0) opt.maps = "ma-warehouse-35x21";
@@ -304,7 +305,8 @@ void addBenchCommand(CLI::App& app, Registry& registry) {
   sub->add_option("--agents", opt->agents, "Agent counts: list and ranges")->capture_default_str();
   sub->add_option("--seeds", opt->seeds, "Instance seeds: list and ranges, e.g. 1-100 or 1,5,9-12")
       ->capture_default_str();
-  sub->add_option("--algos", opt->algos, "Algorithms")->capture_default_str();
+  sub->add_option("--algos,--algo", opt->algos, "Algorithms, comma-separated")
+      ->capture_default_str();
   sub->add_option("--time-limit", opt->timeLimit, "Seconds per run")->capture_default_str();
   sub->add_option("--jobs", opt->jobs, "Runs in parallel, one per thread")->capture_default_str();
   sub->add_option("--param", opt->params,
@@ -331,7 +333,7 @@ void addBenchCommand(CLI::App& app, Registry& registry) {
       ->check(CLI::IsMember({"random", "warehouse"}))
       ->capture_default_str();
   sub->add_option("-o,--output", opt->output,
-                  "Results CSV; rows already in it are skipped (resume)");
+                  "Results CSV, required but with --list; rows already in it are skipped (resume)");
   sub->add_flag("--list", opt->list, "Print the runs still to do, one a line, and stop");
   sub->add_flag("--lifelong", opt->lifelong,
                 "Token Passing over generated lifelong instances (planners x --agents x "
@@ -344,8 +346,11 @@ void addBenchCommand(CLI::App& app, Registry& registry) {
                   "--lifelong: parking endpoints (default and at least: the robots)");
   // Before bench's runner: `bench merge` marks bench parsed too, and the first parsed one runs.
   addBenchMergeCommand(*sub, registry, opt);
-  registry.add(
-      sub, [opt, sub] { return opt->lifelong ? runLifelongBench(*opt, *sub) : runBench(*opt); });
+  registry.add(sub, [opt, sub] {
+    if (opt->lifelong) return runLifelongBench(*opt, *sub);
+    refuseGiven(*sub, {"--task-rates", "--tasks", "--parking"}, "applies to bench --lifelong");
+    return runBench(*opt);
+  });
 }
 
 }  // namespace wfsim::cli

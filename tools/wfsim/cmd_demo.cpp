@@ -33,7 +33,9 @@ int validateSimulateRender(const Scenario& s, const Plan& plan, const render::Re
   render::renderStill(s, plan, &result, stillAt, video, dir / "demo.png");
   const render::RenderSummary summary =
       render::renderVideo(s, plan, &result, video, dir / "demo.mp4");
-  std::cout << "render:   " << summary.frames << " frames at " << video.width << "x" << video.height
+  std::cout << "render:   " << summary.frames << " frames ("
+            << render::durationText(static_cast<double>(summary.frames) / video.fps)
+            << " of video, --speed " << video.speed << ") at " << video.width << "x" << video.height
             << ", " << summary.fps() << " fps -> " << (dir / "demo.mp4").string()
             << ", still at t = " << stillAt << " -> " << (dir / "demo.png").string() << "\n";
   const int contacts = result.robotContacts + result.wallContacts;
@@ -72,8 +74,8 @@ int runLifelongDemo(const std::string& scenarioPath, const std::string& algo,
   render::RenderOptions video;
   video.progress = stderrIsTerminal();
   video.tasks = &run.log;
-  // The run is long: four simulated seconds per video second, and a still a quarter in.
-  video.speed = 4.0;
+  // The run is long: a speed that gives about a minute of video, and a still a quarter in.
+  video.speed = render::speedForLength(run.plan, video, 60.0);
   return validateSimulateRender(s, run.plan, video, 0.25 * m.makespan, dir);
 }
 

@@ -2,6 +2,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "flag_rules.hpp"
 #include "inputs.hpp"
 #include "wfsim/errors.hpp"
 #include "wfsim/output_file.hpp"
@@ -29,7 +30,7 @@ void addGenerateCommand(CLI::App& app, Registry& registry) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--seed", opt->seed, "Random seed")->capture_default_str();
   sub->add_option("--layout", opt->layout,
-                  "random, or warehouse (starts at the margins, goals beside shelves)")
+                  "One-shot: random, or warehouse (starts at the margins, goals beside shelves)")
       ->check(CLI::IsMember({"random", "warehouse"}))
       ->capture_default_str();
   sub->add_option("-o,--output", opt->output,
@@ -40,13 +41,20 @@ void addGenerateCommand(CLI::App& app, Registry& registry) {
                   "shelves, parking endpoints at the margins, robots starting on them)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--task-rate", opt->taskRate,
-                  "Lifelong: tasks released per time unit (a Poisson stream)")
+                  "Lifelong (--tasks): tasks released per time unit (a Poisson stream)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   sub->add_option("--parking", opt->parking,
-                  "Lifelong: parking endpoints (default and at least: --agents)")
+                  "Lifelong (--tasks): parking endpoints (default and at least: --agents)")
       ->check(CLI::NonNegativeNumber);
-  registry.add(sub, [opt] {
+  registry.add(sub, [opt, sub] {
+    if (opt->tasks >= 0) {
+      refuseGiven(*sub, {"--layout"},
+                  "applies to a one-shot scenario; a lifelong one (--tasks) puts its task "
+                  "endpoints beside the shelves and its parking at the margins");
+    } else {
+      refuseGiven(*sub, {"--task-rate", "--parking"}, "applies to a lifelong scenario (--tasks N)");
+    }
     const GridMap map = loadMovingAiMap(opt->map);
     std::filesystem::path mapRef = std::filesystem::path(opt->map).filename();
     if (!opt->output.empty() && outputTarget(opt->output).kind == OutputKind::kFile) {

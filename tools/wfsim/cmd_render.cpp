@@ -1,8 +1,10 @@
 #include <cstdio>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include "commands.hpp"
+#include "flag_rules.hpp"
 #include "inputs.hpp"
 #include "output_guard.hpp"
 #include "wfsim/errors.hpp"
@@ -50,6 +52,24 @@ int findAgent(const Scenario& s, const std::string& name, const std::string& fil
   throw InputError("--follow", "no agent '" + name + "' in " + file);
 }
 
+// A video longer than this is refused unless asked for (--speed, --to or --long).
+constexpr double kLongVideoSeconds = 600.0;
+
+// The video's frame count; one longer than kLongVideoSeconds is bad input unless `asked`, with the
+// --speed that gives about a minute.
+long long checkVideoLength(const Plan& plan, const render::RenderOptions& o, const std::string& out,
+                           bool asked) {
+  const long long frames = render::frameCount(plan, o);
+  const double seconds = static_cast<double>(frames) / o.fps;
+  if (asked || seconds <= kLongVideoSeconds) return frames;
+  std::ostringstream text;
+  text << "the video would last " << render::durationText(seconds) << " (" << frames
+       << " frames at " << o.fps << " fps), more than 10 minutes: give --speed "
+       << render::speedForLength(plan, o, 60.0)
+       << " for about a minute, --to T for a part of the run, or --long for all of it";
+  throw InputError(out, text.str());
+}
+
 }  // namespace
 
 void addRenderCommand(CLI::App& app, Registry& registry) {
@@ -61,6 +81,7 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
     std::string zoom;
     std::string follow;
     std::optional<double> at;
+    bool long_ = false;
     render::RenderOptions render;
   };
   auto opt = std::make_shared<Options>();
@@ -73,7 +94,7 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
   sub->add_option("-o,--output", opt->out, "OUT.mp4, DIR/ for PNG frames, or still.png with --at")
       ->required();
   sub->add_option("--at", opt->at, "Render the one frame at this time (seconds) to a PNG");
-  sub->add_option("--fps", opt->render.fps, "Frames per second of video")->capture_default_str();
+  sub->add_option("--fps", opt->render.fps, "Video: frames per second")->capture_default_str();
   sub->add_option("--size", opt->size,
                   "Frame size WIDTHxHEIGHT (default: within 1280x720, fitted to the map's or the "
                   "zoomed region's aspect)");
@@ -82,15 +103,23 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
                   "--follow, the window's size");
   sub->add_option("--follow", opt->follow,
                   "Keep this agent (name, or index) centred and highlighted, its path ahead bold");
-  sub->add_option("--speed", opt->render.speed, "Simulated seconds per video second")
+  sub->add_option("--speed", opt->render.speed, "Video: simulated seconds per video second")
       ->capture_default_str();
-  sub->add_option("--from", opt->render.from, "First frame's time (seconds)")
+  sub->add_option("--from", opt->render.from, "Video: the first frame's time (seconds)")
       ->capture_default_str();
-  sub->add_option("--to", opt->render.to, "Last frame's time (seconds; default: the plan's end)");
-  registry.add(sub, [opt] {
+  sub->add_option("--to", opt->render.to,
+                  "Video: the last frame's time (seconds; default: the plan's end)");
+  sub->add_flag("--long", opt->long_,
+                "Video: render one longer than 10 minutes (refused unless --speed, --to or this "
+                "flag asks for it)");
+  registry.add(sub, [opt, sub] {
     if (!opt->size.empty()) parseSize(opt->size, opt->render);
     const std::filesystem::path out = opt->out;
     const bool still = opt->at.has_value();
+    if (still) {
+      refuseGiven(*sub, {"--fps", "--speed", "--from", "--to", "--long"},
+                  "applies to a video; --at renders one frame");
+    }
     // A folder takes a video's frames; a device, a FIFO or "-" takes the PNG (--at) or the mp4
     // whatever its name.
     const bool folder = !still && render::isFrameFolder(out);
@@ -130,6 +159,11 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
              << ", t = " << *opt->at << " s)\n";
       return kExitOk;
     }
+    const long long frames = checkVideoLength(
+        plan, opt->render, opt->out, sub->count("--speed") + sub->count("--to") > 0 || opt->long_);
+    report << "rendering " << frames
+           << " frames: " << render::durationText(static_cast<double>(frames) / opt->render.fps)
+           << " of video (" << opt->render.fps << " fps, --speed " << opt->render.speed << ")\n";
     opt->render.progress = stderrIsTerminal();
     opt->render.progressLog = !opt->render.progress;
     const render::RenderSummary r = render::renderVideo(s, plan, c, opt->render, out);

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "flag_rules.hpp"
 #include "inputs.hpp"
 #include "sim_flags.hpp"
 #include "wfsim/dependency_graph.hpp"
@@ -90,8 +91,20 @@ void addSimulateCommand(CLI::App& app, Registry& registry) {
                   "Ordered: build the dependency graph this many times, print its size and the "
                   "fastest and median build time, and do not simulate (a benchmark)")
       ->check(CLI::Range(1, 1000));
-  registry.add(sub, [opt] {
+  registry.add(sub, [opt, sub] {
     const bool ordered = parseExecution(opt->execution) == sim::Execution::kOrdered;
+    if (opt->mode != "physical") {
+      refuseGiven(*sub, {"--max-accel", "--max-speed"},
+                  "limits a body's dynamics, so it needs --mode physical");
+    }
+    if (opt->graphOnly > 0) {
+      refuseGiven(
+          *sub,
+          {"-o", "--executed-plan", "--fail-on-contact", "--delay", "--slowdown", "--stalls",
+           "--mode", "--max-accel", "--max-speed", "--hz", "--max-steps", "--tolerance"},
+          "does nothing with --graph-only, which builds the dependency graph and does not "
+          "simulate");
+    }
     if (!opt->executedPlan.empty() && !(ordered && opt->mode == "detect"))
       throw InputError("--executed-plan", "needs --execution ordered in detect mode");
     if (opt->graphOnly > 0 && !ordered)

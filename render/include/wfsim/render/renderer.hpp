@@ -3,6 +3,7 @@
 // Offscreen rendering of an execution: PNG stills, PNG frame folders and mp4 video.
 
 #include <filesystem>
+#include <string>
 
 #include "wfsim/lifelong.hpp"
 #include "wfsim/plan.hpp"
@@ -35,6 +36,13 @@ struct RenderSummary {
 // The frame times: from, from + speed / fps, ... up to `to` (the plan's end when negative).
 // Throws InputError on a bad range, rate or speed.
 long long frameCount(const Plan& plan, const RenderOptions& options);
+
+// The --speed that makes the video of [from, to] (the plan's end when to < 0) last about
+// `videoSeconds`: two significant digits, and at least 1 (a video is never slower than the run).
+double speedForLength(const Plan& plan, const RenderOptions& options, double videoSeconds);
+
+// "1 h 2 min", "4 min 20 s", "12.5 s": a video's length as a user reads it.
+std::string durationText(double seconds);
 
 // One frame at time t as a PNG. The schedule must be in scenario order; contacts may be null.
 void renderStill(const Scenario& scenario, const Plan& plan, const sim::SimResult* contacts,
