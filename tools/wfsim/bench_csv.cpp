@@ -49,7 +49,9 @@ const std::vector<std::string>& checkColumns() {
   return kColumns;
 }
 
-const std::vector<std::string>& columns(bool withExecution) {
+namespace {
+
+const std::vector<std::string>& baseColumns(bool withExecution) {
   static const std::vector<std::string> kColumns = [] {
     std::vector<std::string> all = {"map",           "layout",      "agents",      "seed",
                                     "algorithm",     "solved",      "runtime",     "flowtime",
@@ -86,6 +88,14 @@ const std::vector<std::string>& columns(bool withExecution) {
   return withExecution ? kWithExecution : kColumns;
 }
 
+}  // namespace
+
+std::vector<std::string> columns(bool withExecution, bool withScen) {
+  std::vector<std::string> all = baseColumns(withExecution);
+  if (withScen) all.insert(all.begin() + 1, "scen");
+  return all;
+}
+
 std::string csvLine(const std::vector<std::string>& fields) {
   std::string line;
   for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + fields[i];
@@ -96,8 +106,8 @@ std::string headerLine(const std::vector<std::string>& columnNames) {
   return csvLine(columnNames);
 }
 
-std::string headerLine(bool withExecution) {
-  return headerLine(columns(withExecution));
+std::string headerLine(bool withExecution, bool withScen) {
+  return headerLine(columns(withExecution, withScen));
 }
 
 std::string formatNumber(double value) {
@@ -107,19 +117,14 @@ std::string formatNumber(double value) {
 }
 
 std::string formatRow(const Row& r) {
-  std::vector<std::string> fields = {quoted(r.key.map),
-                                     r.key.layout,
-                                     std::to_string(r.key.agents),
-                                     std::to_string(r.key.seed),
-                                     quoted(r.key.algorithm),
-                                     r.solved ? "true" : "false",
-                                     formatNumber(r.runtime),
-                                     optionalNumber(r.flowtime),
-                                     optionalNumber(r.makespan),
-                                     formatNumber(r.lbFlowtime),
-                                     formatNumber(r.lbMakespan),
-                                     optionalNumber(r.flowtimeRatio),
-                                     optionalNumber(r.makespanRatio)};
+  std::vector<std::string> fields = {quoted(r.key.map)};
+  if (!r.key.scen.empty()) fields.push_back(quoted(r.key.scen));
+  fields.insert(fields.end(),
+                {r.key.layout, std::to_string(r.key.agents), std::to_string(r.key.seed),
+                 quoted(r.key.algorithm), r.solved ? "true" : "false", formatNumber(r.runtime),
+                 optionalNumber(r.flowtime), optionalNumber(r.makespan), formatNumber(r.lbFlowtime),
+                 formatNumber(r.lbMakespan), optionalNumber(r.flowtimeRatio),
+                 optionalNumber(r.makespanRatio)});
   appendCheckFields(fields, r);
   fields.push_back(r.timeLimitHit ? "true" : "false");
   if (r.executionCase) {
@@ -205,6 +210,7 @@ RowIdReader::RowIdReader(const std::vector<std::string>& header, const std::stri
     }
     key_[k] = *i;
   }
+  scen_ = at("scen");
   if (!at(kCase[0])) return;
   case_.emplace();
   for (std::size_t k = 0; k < kCase.size(); ++k) {
@@ -216,18 +222,20 @@ RowIdReader::RowIdReader(const std::vector<std::string>& header, const std::stri
 
 std::string RowIdReader::id(const std::vector<std::string>& fields,
                             const std::string& where) const {
-  std::string id = rowKey(fields, key_, where).id();
+  RunKey key = rowKey(fields, key_, where);
+  if (scen_) key.scen = fields.at(*scen_);
+  std::string id = key.id();
   if (case_) {
     for (std::size_t i : *case_) id += "," + fields.at(i);
   }
   return id;
 }
 
-ExistingOutput scanOutput(const std::filesystem::path& path, bool withExecution) {
-  const std::vector<std::string>& names = columns(withExecution);
+ExistingOutput scanOutput(const std::filesystem::path& path, bool withExecution, bool withScen) {
+  const std::vector<std::string> names = columns(withExecution, withScen);
   const RowIdReader ids(names, path.string());
   return scanOutput(
-      path, headerLine(withExecution), names.size(),
+      path, headerLine(withExecution, withScen), names.size(),
       [&ids](const std::vector<std::string>& f, const std::string& at) { return ids.id(f, at); });
 }
 

@@ -42,9 +42,9 @@ struct Row {
 };
 
 // The columns of a sweep's CSV: without execution cases the former ones, with them the execution
-// columns too (before the message).
-const std::vector<std::string>& columns(bool withExecution = false);
-std::string headerLine(bool withExecution = false);  // with the newline
+// columns too (before the message); with --scen a `scen` column after `map`, the scenario file.
+std::vector<std::string> columns(bool withExecution = false, bool withScen = false);
+std::string headerLine(bool withExecution = false, bool withScen = false);  // with the newline
 std::string headerLine(const std::vector<std::string>& columnNames);
 std::string formatRow(const Row& row);  // one line, with the newline
 // The fields joined by commas, with the newline (fields already quoted where needed).
@@ -72,6 +72,7 @@ class RowIdReader {
 
  private:
   std::array<std::size_t, 5> key_{};
+  std::optional<std::size_t> scen_;  // the scen column, when there is one
   std::optional<std::array<std::size_t, 8>> case_;
 };
 // The shortest text that reads back as exactly this double.
@@ -89,7 +90,8 @@ struct ExistingOutput {
 // Reads `path` (missing or empty: nothing done). A first line starting with '#' is the file's
 // record, the header follows. Throws InputError when it is not a results CSV of these columns
 // (with or without the execution ones) or a complete line is malformed.
-ExistingOutput scanOutput(const std::filesystem::path& path, bool withExecution = false);
+ExistingOutput scanOutput(const std::filesystem::path& path, bool withExecution = false,
+                          bool withScen = false);
 // The same for a CSV whose first line is `header` (with its newline) and whose rows have
 // `fieldCount` fields; `idOf(fields, where)` gives a row's run id.
 ExistingOutput scanOutput(

@@ -79,8 +79,13 @@ std::vector<bench::ExecutionCase> parseCases(const BenchOptions& opt) {
 
 bench::Sweep parseSweep(const BenchOptions& opt) {
   bench::Sweep sweep;
-  for (const std::string& item : bench::parseNameList(opt.maps, "--maps")) {
-    sweep.maps.push_back(isMapPath(item) ? fs::path(item).stem().string() : item);
+  if (!opt.scen.empty()) {
+    sweep.scenPaths = bench::parseScenList(opt.scen);
+    for (const std::string& p : sweep.scenPaths) sweep.scens.push_back(bench::scenName(p));
+  } else {
+    for (const std::string& item : bench::parseNameList(opt.maps, "--maps")) {
+      sweep.maps.push_back(isMapPath(item) ? fs::path(item).stem().string() : item);
+    }
   }
   sweep.layout = opt.layout;
   for (std::uint64_t n : bench::parseNumberList(opt.agents, "--agents")) {

@@ -15,6 +15,9 @@ std::string allPlanners();
 
 struct BenchOptions {
   std::string maps = "empty-64-64,warehouse-70x46";
+  // --scen: MovingAI scenario files (and patterns) to take the instances from instead of
+  // generating them on --maps; empty when not given.
+  std::string scen;
   std::string agents = "50,100,150,200,250";
   std::string seeds = "1-100";
   std::string algos = allPlanners();
@@ -46,8 +49,8 @@ bool isMapPath(const std::string& item);
 // True when any execution flag (--execution, --stalls, --mode, a body limit) is given.
 bool hasExecutionFlags(const BenchOptions& opt);
 
-// The sweep of the flags: its maps (by name), layout, agents, seeds, algorithms and execution
-// cases. Throws InputError naming the flag of a bad value.
+// The sweep of the flags: its maps (by name), layout, agents, seeds, or with --scen its scenario
+// files, then algorithms and execution cases. Throws InputError naming the flag of a bad value.
 bench::Sweep parseSweep(const BenchOptions& opt);
 
 }  // namespace wfsim::cli

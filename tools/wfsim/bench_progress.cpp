@@ -44,9 +44,14 @@ void Progress::finished(const std::vector<Row>& rows) {
   }
   char runtime[32];
   std::snprintf(runtime, sizeof runtime, "%.3f ms", row.runtime * 1e3);
-  out_ << "bench: [" << done_ << "/" << total_ << "] " << row.key.map << " " << row.key.agents
-       << " agents seed " << row.key.seed << " " << row.key.algorithm << ": "
-       << (row.solved ? "solved" : "unsolved") << " in " << runtime;
+  out_ << "bench: [" << done_ << "/" << total_ << "] ";
+  if (row.key.scen.empty()) {
+    out_ << row.key.map << " " << row.key.agents << " agents seed " << row.key.seed;
+  } else {
+    out_ << row.key.scen << " " << row.key.agents << " agents";
+  }
+  out_ << " " << row.key.algorithm << ": " << (row.solved ? "solved" : "unsolved") << " in "
+       << runtime;
   if (!row.verdict.empty()) out_ << ", " << row.verdict;
   std::string contacts;  // per row, "0/12" over the cases
   for (const Row& r : rows) {

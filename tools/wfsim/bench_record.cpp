@@ -100,10 +100,16 @@ std::vector<RecordedFlag> sweepRecord(const BenchOptions& o) {
   const auto add = [&r](const char* flag, std::string value, FlagRole role) {
     r.push_back({flag, std::move(value), role});
   };
-  add("--maps", joined(bench::parseNameList(o.maps, "--maps")), FlagRole::kRuns);
-  add("--layout", o.layout, FlagRole::kRuns);
-  add("--agents", ranges(bench::parseNumberList(o.agents, "--agents")), FlagRole::kRuns);
-  add("--seeds", ranges(bench::parseNumberList(o.seeds, "--seeds")), FlagRole::kRuns);
+  if (!o.scen.empty()) {
+    // The files themselves, patterns expanded: the runs they give do not change with the folder.
+    add("--scen", joined(bench::parseScenList(o.scen)), FlagRole::kRuns);
+    add("--agents", ranges(bench::parseNumberList(o.agents, "--agents")), FlagRole::kRuns);
+  } else {
+    add("--maps", joined(bench::parseNameList(o.maps, "--maps")), FlagRole::kRuns);
+    add("--layout", o.layout, FlagRole::kRuns);
+    add("--agents", ranges(bench::parseNumberList(o.agents, "--agents")), FlagRole::kRuns);
+    add("--seeds", ranges(bench::parseNumberList(o.seeds, "--seeds")), FlagRole::kRuns);
+  }
   add("--algos", joined(bench::parseNameList(o.algos, "--algos")), FlagRole::kRuns);
   add("--time-limit", bench::formatNumber(o.timeLimit), FlagRole::kRows);
   for (const std::string& p : o.params) add("--param", p, FlagRole::kRows);
@@ -143,10 +149,11 @@ BenchOptions parseRecordLine(const std::string& line, const std::string& where) 
   BenchOptions o;
   std::string timeLimit, maxAccel, maxSpeed;
   const std::map<std::string, std::string*> values = {
-      {"--maps", &o.maps},           {"--layout", &o.layout},    {"--agents", &o.agents},
-      {"--seeds", &o.seeds},         {"--algos", &o.algos},      {"--time-limit", &timeLimit},
-      {"--execution", &o.execution}, {"--stalls", &o.stalls},    {"--mode", &o.mode},
-      {"--max-accel", &maxAccel},    {"--max-speed", &maxSpeed}, {"--shard", &o.shard}};
+      {"--maps", &o.maps},          {"--layout", &o.layout},       {"--agents", &o.agents},
+      {"--scen", &o.scen},          {"--seeds", &o.seeds},         {"--algos", &o.algos},
+      {"--time-limit", &timeLimit}, {"--execution", &o.execution}, {"--stalls", &o.stalls},
+      {"--mode", &o.mode},          {"--max-accel", &maxAccel},    {"--max-speed", &maxSpeed},
+      {"--shard", &o.shard}};
   const std::vector<std::string> words =
       shellWords(line.substr(std::string_view(kPrefix).size()), where);
   std::map<std::string, int> seen;

@@ -8,7 +8,8 @@
 //
 // (one line), so that `bench merge` needs only the files, and a resume that would mix sweeps in
 // one file is refused. Every flag that decides which runs there are or what their rows hold is
-// written, with its value in one canonical spelling (lists of numbers as ranges), and the shard.
+// written, with its value in one canonical spelling (lists of numbers as ranges, --scen's
+// patterns as the files they matched), and the shard.
 
 #include <optional>
 #include <string>

@@ -83,13 +83,22 @@ sim::SimOptions simOptionsOf(const ExecutionCase& c, std::uint64_t instanceSeed)
   return options;
 }
 
-std::vector<Row> runOne(const RunKey& key, const LoadedMap& map, const RunSettings& settings,
+std::vector<Row> runOne(const RunKey& key, const Instances& instances, const RunSettings& settings,
                         const std::vector<std::size_t>& cases) {
   Row row;
   row.key = key;
   Scenario scenario;
   try {
-    scenario = generateWellFormed(map.map, map.file, key.agents, key.seed, layoutOf(key.layout));
+    if (!key.scen.empty()) {
+      // The first `agents` rows, as MovingAI users take them.
+      const LoadedScen& scen = instances.scens.at(key.scen);
+      row.key.map = scen.map;
+      scenario = scen.scenario;
+      scenario.agents.resize(static_cast<std::size_t>(key.agents));
+    } else {
+      const LoadedMap& map = instances.maps.at(key.map);
+      scenario = generateWellFormed(map.map, map.file, key.agents, key.seed, layoutOf(key.layout));
+    }
   } catch (const std::exception& e) {
     row.message = std::string("generate: ") + e.what();
     return rowsOf(std::move(row), nullptr, nullptr, settings, cases);

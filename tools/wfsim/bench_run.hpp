@@ -1,14 +1,16 @@
 #pragma once
 
-// One run of a sweep: draw the instance exactly as `wfsim generate` does, plan, validate and
-// optionally simulate, once per execution case. Never throws for a failing planner or simulator:
-// that is a row.
+// One run of a sweep: draw the instance exactly as `wfsim generate` does (or take the first rows
+// of its .scen), plan, validate and optionally simulate, once per execution case. Never throws for
+// a failing planner or simulator: that is a row.
 
+#include <map>
 #include <string>
 
 #include "bench_csv.hpp"
 #include "params.hpp"
 #include "wfsim/grid_map.hpp"
+#include "wfsim/scenario.hpp"
 #include "wfsim/sim/simulator.hpp"
 
 namespace wfsim::bench {
@@ -29,12 +31,25 @@ struct LoadedMap {
   GridMap map;
 };
 
+// A --scen file, read once with as many rows as the sweep's largest agent count, and shared
+// read-only by every thread.
+struct LoadedScen {
+  std::string map;  // the map's name, the file stem of the .scen's map column: the CSV's map
+  Scenario scenario;
+};
+
+// What the runs' instances are made from: maps by name, or --scen files by file name.
+struct Instances {
+  std::map<std::string, LoadedMap> maps;
+  std::map<std::string, LoadedScen> scens;
+};
+
 // The simulator's options of a case, for the instance of that seed.
 sim::SimOptions simOptionsOf(const ExecutionCase& c, std::uint64_t instanceSeed);
 
 // The rows of one run: one, or with settings.cases one per case index of `cases` (the plan is
 // made once), in that order.
-std::vector<Row> runOne(const RunKey& key, const LoadedMap& map, const RunSettings& settings,
+std::vector<Row> runOne(const RunKey& key, const Instances& instances, const RunSettings& settings,
                         const std::vector<std::size_t>& cases = {});
 
 }  // namespace wfsim::bench

@@ -61,7 +61,7 @@ class OrderedWriter {
 
 }  // namespace
 
-SweepTotals runSweep(const std::vector<Work>& runs, const std::map<std::string, LoadedMap>& maps,
+SweepTotals runSweep(const std::vector<Work>& runs, const Instances& instances,
                      const RunSettings& settings, int jobs, CsvAppender& output,
                      Progress& progress) {
   OrderedWriter writer(runs.size(), output, progress);
@@ -75,7 +75,7 @@ SweepTotals runSweep(const std::vector<Work>& runs, const std::map<std::string, 
       if (i >= runs.size()) return;
       try {
         const Work& w = runs[i];
-        writer.finished(i, runOne(w.key, maps.at(w.key.map), settings, w.cases));
+        writer.finished(i, runOne(w.key, instances, settings, w.cases));
       } catch (...) {
         const std::lock_guard lock(errorMutex);
         if (!error) error = std::current_exception();

@@ -32,9 +32,9 @@ struct Work {
   std::vector<std::size_t> cases;
 };
 
-// `maps` by map name. A run's rows are appended together, in the order of `runs`. Rethrows the
-// first error of writing the output, after every thread stopped.
-SweepTotals runSweep(const std::vector<Work>& runs, const std::map<std::string, LoadedMap>& maps,
+// A run's rows are appended together, in the order of `runs`. Rethrows the first error of writing
+// the output, after every thread stopped.
+SweepTotals runSweep(const std::vector<Work>& runs, const Instances& instances,
                      const RunSettings& settings, int jobs, CsvAppender& output,
                      Progress& progress);
 

@@ -72,6 +72,58 @@ std::map<std::string, bench::LoadedMap> loadMaps(const std::vector<std::string>&
   return maps;
 }
 
+// The map column of a .scen's first row, or nothing when the file has none (then loading it names
+// the problem).
+std::optional<std::string> firstMapColumn(const fs::path& scen) {
+  std::ifstream in(scen, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line)) return std::nullopt;  // the version line
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::size_t a = line.find('\t');
+    const std::size_t b = a == std::string::npos ? a : line.find('\t', a + 1);
+    if (b == std::string::npos) return std::nullopt;
+    return line.substr(a + 1, b - a - 1);
+  }
+  return std::nullopt;
+}
+
+// Every --scen file with the rows of the sweep's largest agent count, its map the one its map
+// column names: relative to the .scen, or by file name in --map-dir when given.
+std::map<std::string, bench::LoadedScen> loadScens(const bench::Sweep& sweep,
+                                                   const std::string& mapDir) {
+  if (!mapDir.empty() && !fs::is_directory(mapDir)) {
+    throw InputError("--map-dir", "'" + mapDir + "' is not a folder");
+  }
+  const int rows = *std::max_element(sweep.agents.begin(), sweep.agents.end());
+  std::map<std::string, bench::LoadedScen> scens;
+  for (std::size_t k = 0; k < sweep.scenPaths.size(); ++k) {
+    const fs::path file = sweep.scenPaths[k];
+    if (!fs::is_regular_file(file)) {
+      throw InputError(file.string(), "cannot open the scenario file");
+    }
+    fs::path map;
+    if (const std::optional<std::string> column = firstMapColumn(file);
+        column && !column->empty()) {
+      map = mapDir.empty() ? file.parent_path() / *column
+                           : fs::path(mapDir) / fs::path(*column).filename();
+      if (!fs::is_regular_file(map)) {
+        throw InputError(map.string(), "cannot open the map file (the map column of " +
+                                           file.string() +
+                                           (mapDir.empty() ? ", taken relative to it; "
+                                                             "--map-dir DIR looks in DIR)"
+                                                           : ", looked for in --map-dir)"));
+      }
+    }
+    bench::LoadedScen scen;
+    scen.scenario = loadScenario(file, rows, map);
+    scen.map = fs::path(scen.scenario.mapFile).stem().string();
+    scens.emplace(sweep.scens[k], std::move(scen));
+  }
+  return scens;
+}
+
 // Fails early, with exit 2, when a map cannot hold a requested number of agents at all.
 void probeInstances(const bench::Sweep& sweep,
                     const std::map<std::string, bench::LoadedMap>& maps) {
@@ -153,7 +205,7 @@ int runLifelongBench(BenchOptions opt, const CLI::App& sub) {
   if (opt.jobs != 1) throw InputError("--jobs", "bench --lifelong runs one run at a time");
   refuseGiven(sub,
               {"--shard", "--param", "--layout", "--time-limit", "--execution", "--stalls",
-               "--mode", "--max-accel", "--max-speed"},
+               "--mode", "--max-accel", "--max-speed", "--scen"},
               "is not an option of bench --lifelong");
   if (opt.tasks < 1) throw InputError("--tasks", "must be positive");
   if (opt.parking < 0) throw InputError("--parking", "must not be negative");
@@ -187,7 +239,12 @@ int runLifelongBench(BenchOptions opt, const CLI::App& sub) {
   return bench::runLifelongBench(sweep, maps, {opt.output, opt.simulate, opt.list});
 }
 
-int runBench(const BenchOptions& opt) {
+int runBench(const BenchOptions& opt, const CLI::App& sub) {
+  const bool scen = !opt.scen.empty();
+  if (scen) {
+    refuseGiven(sub, {"--maps", "--layout", "--seeds"},
+                "does nothing with --scen: its files name their maps and hold the instances");
+  }
   if (opt.output.empty() && !opt.list) throw InputError("bench", "-o RESULTS.csv is required");
   if (!(opt.timeLimit > 0.0) || !std::isfinite(opt.timeLimit)) {
     throw InputError("--time-limit", "must be a positive number of seconds");
@@ -202,11 +259,16 @@ int runBench(const BenchOptions& opt) {
                                             : "--max-speed",
                      "executes the plans, so it needs --simulate");
   }
-  const auto maps = loadMaps(bench::parseNameList(opt.maps, "--maps"), opt.mapDir);
   const bench::Sweep sweep = parseSweep(opt);
+  bench::Instances instances;
+  if (scen) {
+    instances.scens = loadScens(sweep, opt.mapDir);
+  } else {
+    instances.maps = loadMaps(bench::parseNameList(opt.maps, "--maps"), opt.mapDir);
+  }
   // The mode and body limits (the same in every case), checked as `simulate` checks them.
   if (!sweep.cases.empty()) sim::checkSimOptions(bench::simOptionsOf(sweep.cases.front(), 0));
-  probeInstances(sweep, maps);
+  if (!scen) probeInstances(sweep, instances.maps);
   bench::RunSettings settings{opt.timeLimit, opt.simulate, cli::parseParamSettings(opt.params),
                               sweep.cases};
   checkParams(settings.params, sweep.algorithms);
@@ -220,7 +282,7 @@ int runBench(const BenchOptions& opt) {
     target = outputTarget(opt.output);
     // A device, a FIFO or standard output holds no rows yet: written straight through.
     if (target->kind == OutputKind::kFile)
-      existing = bench::scanOutput(target->path, withExecution);
+      existing = bench::scanOutput(target->path, withExecution, scen);
   }
   // A run is to do when any of its rows is missing; only the missing cases are executed.
   std::vector<bench::Work> todo;
@@ -269,7 +331,8 @@ int runBench(const BenchOptions& opt) {
   // No header: a new file (or one torn inside its header); it starts with the record unless that
   // was kept. A file of an older version, with rows and no record, gets none.
   if (!existing.hasHeader) {
-    output.append((existing.record ? "" : recordLine(record)) + bench::headerLine(withExecution));
+    output.append((existing.record ? "" : recordLine(record)) +
+                  bench::headerLine(withExecution, scen));
   }
   const std::size_t skipped = rowsMine - rowsTodo;
   if (skipped > 0) {
@@ -279,7 +342,7 @@ int runBench(const BenchOptions& opt) {
 
   bench::Progress progress(std::cerr, todo.size(), stderrIsTerminal());
   const bench::SweepTotals totals =
-      bench::runSweep(todo, maps, settings, opt.jobs, output, progress);
+      bench::runSweep(todo, instances, settings, opt.jobs, output, progress);
   progress.close();
   std::ostream& report = target->standardOutput ? std::cerr : std::cout;
   report << "bench: " << totals.runs << " runs (" << skipped << " skipped), " << totals.solved
@@ -299,9 +362,15 @@ int runBench(const BenchOptions& opt) {
 void addBenchCommand(CLI::App& app, Registry& registry) {
   auto opt = std::make_shared<BenchOptions>();
   CLI::App* sub = app.add_subcommand(
-      "bench", "Run a sweep of planners over generated well-formed instances into a CSV");
+      "bench",
+      "Run a sweep of planners over generated well-formed instances (or MovingAI .scen files) "
+      "into a CSV");
   sub->add_option("--maps", opt->maps, "Map names in --map-dir, or .map paths")
       ->capture_default_str();
+  sub->add_option("--scen", opt->scen,
+                  "MovingAI .scen files instead of generated instances: paths or quoted patterns "
+                  "('DIR/*.scen'), comma-separated; each run takes a file's first N rows for each "
+                  "N of --agents, its map the file's map column (relative to it, or in --map-dir)");
   sub->add_option("--agents", opt->agents, "Agent counts: list and ranges")->capture_default_str();
   sub->add_option("--seeds", opt->seeds, "Instance seeds: list and ranges, e.g. 1-100 or 1,5,9-12")
       ->capture_default_str();
@@ -328,7 +397,9 @@ void addBenchCommand(CLI::App& app, Registry& registry) {
   sub->add_option("--shard", opt->shard,
                   "K/N: run every N-th run of the full list from the K-th (K from 1)")
       ->capture_default_str();
-  sub->add_option("--map-dir", opt->mapDir, "Folder of the maps (default: scenarios/)");
+  sub->add_option("--map-dir", opt->mapDir,
+                  "Folder of the maps (default: scenarios/; with --scen: where the maps its files "
+                  "name are, default beside them)");
   sub->add_option("--layout", opt->layout, "Instance layout, as wfsim generate")
       ->check(CLI::IsMember({"random", "warehouse"}))
       ->capture_default_str();
@@ -349,7 +420,7 @@ void addBenchCommand(CLI::App& app, Registry& registry) {
   registry.add(sub, [opt, sub] {
     if (opt->lifelong) return runLifelongBench(*opt, *sub);
     refuseGiven(*sub, {"--task-rates", "--tasks", "--parking"}, "applies to bench --lifelong");
-    return runBench(*opt);
+    return runBench(*opt, *sub);
   });
 }
 
