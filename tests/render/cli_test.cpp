@@ -159,8 +159,7 @@ TEST(ViewCli, WritesOneSelfContainedPageOrOneLineAndExitTwo) {
   std::ifstream in(dir / "run.html");
   const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(page.find("/*WFSIM_DATA*/"), std::string::npos);  // the data went in
-  EXPECT_NE(page.find("\"name\":\"agent1\""), std::string::npos);
-  EXPECT_NE(page.find("\"wp\":[1,1,0,1,1,2,3,1,4]"), std::string::npos);  // robot 1's waypoints
+  EXPECT_NE(page.find("\"agent1\""), std::string::npos);      // its motion: view_data_test.cpp
   // Nothing fetched from the network: no URL, no external script or style.
   EXPECT_EQ(page.find("http://"), std::string::npos);
   EXPECT_EQ(page.find("https://"), std::string::npos);

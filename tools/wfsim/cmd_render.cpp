@@ -161,16 +161,21 @@ void addRenderCommand(CLI::App& app, Registry& registry) {
     }
     const long long frames = checkVideoLength(
         plan, opt->render, opt->out, sub->count("--speed") + sub->count("--to") > 0 || opt->long_);
-    report << "rendering " << frames
-           << " frames: " << render::durationText(static_cast<double>(frames) / opt->render.fps)
-           << " of video (" << opt->render.fps << " fps, --speed " << opt->render.speed << ")\n";
+    std::ostringstream length;
+    length << render::durationText(static_cast<double>(frames) / opt->render.fps) << " of video ("
+           << opt->render.fps << " fps, --speed " << opt->render.speed << ")";
     opt->render.progress = stderrIsTerminal();
     opt->render.progressLog = !opt->render.progress;
+    // Before the progress bar on a terminal; in a log the last line says it (an error is one
+    // line).
+    if (opt->render.progress)
+      std::cerr << "rendering " << frames << " frames: " << length.str() << "\n";
     const render::RenderSummary r = render::renderVideo(s, plan, c, opt->render, out);
     char rate[32];
     std::snprintf(rate, sizeof rate, "%.1f", r.fps());
-    report << "wrote " << opt->out << ": " << r.frames << " frames in " << r.seconds << " s ("
-           << rate << " fps, rendering and " << (folder ? "writing" : "encoding") << ")\n";
+    report << "wrote " << opt->out << ": " << r.frames << " frames, " << length.str() << ", in "
+           << r.seconds << " s (" << rate << " fps, rendering and "
+           << (folder ? "writing" : "encoding") << ")\n";
     return kExitOk;
   });
 }

@@ -78,6 +78,7 @@ ShownRun loadShownRun(const InputOptions& input, const std::string& simPath, std
   LoadedRun loaded = loadScenarioAndPlan(input, true);
   run.scenario = std::move(loaded.scenario);
   run.plan = std::move(loaded.plan);
+  run.planned = run.plan;
   if (simPath.empty()) return run;
   run.result = sim::readSimResultFile(simPath, run.scenario);
   const sim::SimResult& r = *run.result;

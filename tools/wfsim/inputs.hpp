@@ -43,7 +43,8 @@ LoadedRun loadScenarioAndPlan(const InputOptions& o, bool requireShape);
 // What `render` and `view` show: the loaded run and optionally a simulation result.
 struct ShownRun {
   Scenario scenario;
-  Plan plan;  // in scenario order; as executed when the result has delays or a slowdown
+  Plan plan;     // in scenario order; as executed when the result has delays or a slowdown
+  Plan planned;  // the plan as read, in scenario order
   std::optional<sim::SimResult> result;
   const sim::SimResult* contacts() const { return result ? &*result : nullptr; }
 };

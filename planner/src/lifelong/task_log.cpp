@@ -1,5 +1,6 @@
 // The task log of a lifelong run, written after the plan in the same file.
 
+#include <algorithm>
 #include <map>
 
 #include "io/input_file.hpp"
@@ -27,10 +28,24 @@ void writeLifelongRun(std::ostream& out, const Scenario& s, const LifelongRun& r
   }
 }
 
+namespace {
+
+// The run file from its top-level `tasks:` line on, after as many empty lines as came before it
+// (so that messages name the file's own lines): the plan before it may be millions of waypoints,
+// which a YAML tree of the whole file would hold many times over.
+std::string taskLogPart(const std::string& text) {
+  const std::size_t at = text.rfind("tasks:", 0) == 0 ? 0 : text.find("\ntasks:");
+  if (at == std::string::npos) return text;
+  const auto lines = std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+  return std::string(static_cast<std::size_t>(lines), '\n') + text.substr(at);
+}
+
+}  // namespace
+
 std::vector<TaskRecord> readTaskLog(const std::filesystem::path& path, const Scenario& s) {
   using namespace yamlutil;
   const std::string file = path.string();
-  const YAML::Node root = loadText(readRegularFile(path, kMaxYamlBytes), file);
+  const YAML::Node root = loadText(taskLogPart(readRegularFile(path, kMaxYamlBytes)), file);
   std::vector<TaskRecord> log;
   const YAML::Node tasks = root.IsMap() ? root["tasks"] : YAML::Node();
   if (!tasks) return log;
