@@ -54,6 +54,28 @@ TEST(Video, FrameCountCoversTheRange) {
   EXPECT_THROW(frameCount(p, o), InputError);
 }
 
+// The speed for a video of about a minute: two significant digits, never below 1; and the
+// length as a user reads it.
+TEST(Video, SpeedForALengthAndTheLengthInWords) {
+  Plan p = testing::smallPlan();  // ends at t = 7
+  RenderOptions o;
+  EXPECT_EQ(speedForLength(p, o, 60.0), 1.0);  // 7 s of run: slower than the run would be
+  p.schedule[0].trajectory.points.back().t = 322.493;
+  EXPECT_NEAR(speedForLength(p, o, 60.0), 5.4, 1e-12);
+  p.schedule[0].trajectory.points.back().t = 2108.0;
+  EXPECT_NEAR(speedForLength(p, o, 60.0), 35.0, 1e-12);
+  o.from = 2000.0;
+  EXPECT_NEAR(speedForLength(p, o, 60.0), 1.8, 1e-12);
+  p.schedule[0].trajectory.points.back().t = 123456.0;
+  o.from = 0.0;
+  EXPECT_NEAR(speedForLength(p, o, 60.0), 2100.0, 1e-9);
+  EXPECT_EQ(durationText(2.0333), "2.03 s");
+  EXPECT_EQ(durationText(59.7), "59.7 s");
+  EXPECT_EQ(durationText(81.0), "1 min 21 s");
+  EXPECT_EQ(durationText(2108.0), "35 min 8 s");
+  EXPECT_EQ(durationText(7300.0), "2 h 1 min");
+}
+
 TEST(Video, Mp4HasTheFrameCountAndEvenSize) {
   if (!haveTool("ffmpeg") || !haveTool("ffprobe")) GTEST_SKIP() << "ffmpeg/ffprobe not installed";
   const Scenario s = testing::smallScenario();
