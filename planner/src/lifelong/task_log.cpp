@@ -2,6 +2,7 @@
 // `{id, name, release, robot, assigned, reached: [t1, ..., tk]}` (the times its errands were
 // reached, in order), and the planning time where the planner times each task.
 
+#include <algorithm>
 #include <map>
 
 #include "io/input_file.hpp"
@@ -37,6 +38,16 @@ void writeLifelongRun(std::ostream& out, const Scenario& s, const LifelongRun& r
 
 namespace {
 
+// The run file from its top-level `tasks:` line on, after as many empty lines as came before it
+// (so that messages name the file's own lines): the plan before it may be millions of waypoints,
+// which a YAML tree of the whole file would hold many times over.
+std::string taskLogPart(const std::string& text) {
+  const std::size_t at = text.rfind("tasks:", 0) == 0 ? 0 : text.find("\ntasks:");
+  if (at == std::string::npos) return text;
+  const auto lines = std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+  return std::string(static_cast<std::size_t>(lines), '\n') + text.substr(at);
+}
+
 using namespace yamlutil;
 
 // One record's robot and times; the task is the caller's.
@@ -71,7 +82,7 @@ void readRecord(const std::string& file, const YAML::Node& node, const std::stri
 
 std::vector<TaskRecord> readTaskLog(const std::filesystem::path& path, const Scenario& s) {
   const std::string file = path.string();
-  const YAML::Node root = loadText(readRegularFile(path, kMaxYamlBytes), file);
+  const YAML::Node root = loadText(taskLogPart(readRegularFile(path, kMaxYamlBytes)), file);
   std::vector<TaskRecord> log;
   const YAML::Node tasks = root.IsMap() ? root["tasks"] : YAML::Node();
   if (!tasks) return log;
